@@ -206,16 +206,26 @@ def flange_segments(cfg, geo) -> list:
             for g in groups]
 
 
-def end_wall_area(segment, side: str) -> float:
-    """Area of the segment solid's face normal to y in its end plane on ``side`` [m2]."""
-    mesh = segment.mesh()
-    ny = mesh.face_normals[:, 1]
-    yc = mesh.triangles_center[:, 1]
+def end_wall_area(geo, segment, side: str) -> float:
+    """Area of the segment solid's face normal to y in its end plane on ``side`` [m2].
+
+    The exact planar area from the arrangement's axial contacts (Green's theorem over the
+    slab regions, :func:`thermal_core.geometry.arrangement.analyse`): the contacts of the
+    segment's region across its lowest (``y_min``) or highest (``y_max``) slab plane, with
+    whatever lies beyond. The triangulated solid (:meth:`HousingSegment.mesh`) gives the
+    same face to its polygon error (about 3e-7 relative for ``vw_id3``).
+    """
+    ax = geo.arrangement.axial
+    node = segment.node_id
+    a, b, y = ax["a"].to_numpy(), ax["b"].to_numpy(), ax["y"].to_numpy()
+    touching = (a == node) | (b == node)
+    if not touching.any():
+        return 0.0
     if side == "y_min":
-        sel = (ny < -0.99) & (yc < mesh.bounds[0][1] + 1e-6)
+        sel = (b == node) & (y == y[touching].min())
     else:
-        sel = (ny > 0.99) & (yc > mesh.bounds[1][1] - 1e-6)
-    return float(mesh.area_faces[sel].sum())
+        sel = (a == node) & (y == y[touching].max())
+    return float(ax["area_m2"].to_numpy()[sel].sum())
 
 
 def _mounting_flange(cfg, geo, motor_nodes=frozenset()) -> BoundarySet:
@@ -224,7 +234,7 @@ def _mounting_flange(cfg, geo, motor_nodes=frozenset()) -> BoundarySet:
     b = cfg.boundaries.mounting_flange
     side = input_side(cfg, b.side)
     segs = flange_segments(cfg, geo)
-    areas = {s.name: b.contact_fraction * end_wall_area(s, side) for s in segs}
+    areas = {s.name: b.contact_fraction * end_wall_area(geo, s, side) for s in segs}
     y_end = min(s.y0 for s in segs) if side == "y_min" else max(s.y1 for s in segs)
     xyz = (float(np.mean([s.centroid[0] for s in segs])),
            y_end + (-1.0 if side == "y_min" else 1.0) * _DRAW_OFFSET_M,

@@ -118,6 +118,12 @@ def run_case(name: str, out: Path) -> None:
         shutil.rmtree(work)
 
 
+#: Absolute tolerances of the energy residuals, by key suffix: the residual of the energy
+#: account is round-off (1e-8 J, 1e-14 relative, against kJ to MJ of loss energy) and differs
+#: in its noise between numpy builds; that it stays small is checked by the simulation itself.
+RESIDUAL_FLOORS = {"residual_J": 1e-6, "residual_rel": 1e-12}
+
+
 def _compare_json(a, b, path: str, rtol: float, errors: list[str]) -> None:
     if isinstance(a, float) and math.isnan(a) and b is None:
         return  # stored NaN, fresh strict-JSON null
@@ -139,10 +145,17 @@ def _compare_json(a, b, path: str, rtol: float, errors: list[str]) -> None:
             isinstance(a, bool) or isinstance(b, bool)):
         if math.isnan(a) and math.isnan(b):
             return
-        if not math.isclose(a, b, rel_tol=rtol, abs_tol=1e-300):
+        floor = next((f for k, f in RESIDUAL_FLOORS.items() if path.endswith(k)), 1e-300)
+        if not math.isclose(a, b, rel_tol=rtol, abs_tol=floor):
             errors.append(f"{path}: {a!r} != {b!r}")
     elif a != b:
         errors.append(f"{path}: {a!r} != {b!r}")
+
+
+#: Absolute floor of the CSV comparison, relative to the largest magnitude in a column [-]:
+#: a value that is zero to round-off (1e-19 m on a 0.1 m scale) differs between numpy
+#: builds in its noise, which a relative tolerance alone would flag.
+ROUND_OFF = 1e-12
 
 
 def _compare_csv(fa: Path, fb: Path, rtol: float, errors: list[str]) -> None:
@@ -160,7 +173,9 @@ def _compare_csv(fa: Path, fb: Path, rtol: float, errors: list[str]) -> None:
         x, y = a[c].to_numpy(), b[c].to_numpy()
         if np.issubdtype(x.dtype, np.number) and np.issubdtype(y.dtype, np.number):
             x, y = x.astype(float), y.astype(float)
-            same = np.isclose(x, y, rtol=rtol, atol=0.0, equal_nan=True)
+            # zero to round-off (a centroid on an axis) is compared at the column's scale
+            scale = np.nanmax(np.abs(x), initial=0.0)
+            same = np.isclose(x, y, rtol=rtol, atol=ROUND_OFF * scale, equal_nan=True)
             if not same.all():
                 i = int(np.flatnonzero(~same)[0])
                 errors.append(f"{fb.name}[{c}] row {i}: {x[i]!r} != {y[i]!r} "

@@ -122,11 +122,25 @@ def test_contact_conductances_closed_form(base, bench):
     assert list(rows["name_a"]) == ["H1,1", "H2,1", "H3,1"]
     segs = {s.name: s for s in bench.geometry.segments}
     for i, name in zip(idx, rows["name_a"], strict=True):
-        assert G[i] == pytest.approx(2000.0 * 0.5 * end_wall_area(segs[name], "y_min"),
-                                     rel=1e-12)
+        wall = end_wall_area(bench.geometry, segs[name], "y_min")
+        assert G[i] == pytest.approx(2000.0 * 0.5 * wall, rel=1e-12)
     # H1,1's end wall: the housing annulus around the seal S1 (r 22.5 .. 27.5 mm)
-    assert end_wall_area(segs["H1,1"], "y_min") == pytest.approx(
-        np.pi * (0.0275**2 - 0.0225**2), rel=1e-3)
+    assert end_wall_area(bench.geometry, segs["H1,1"], "y_min") == pytest.approx(
+        np.pi * (0.0275**2 - 0.0225**2), rel=1e-12)
+
+
+def test_end_wall_area_is_the_triangulated_solid_face(bench):
+    """The exact planar area agrees with the face of the segment's mesh on both ends of
+    every segment to the mesh's polygon error."""
+    geo = bench.geometry
+    for seg in geo.segments:
+        mesh = seg.mesh()
+        ny, yc = mesh.face_normals[:, 1], mesh.triangles_center[:, 1]
+        low = (ny < -0.99) & (yc < mesh.bounds[0][1] + 1e-6)
+        high = (ny > 0.99) & (yc > mesh.bounds[1][1] - 1e-6)
+        for side, sel in (("y_min", low), ("y_max", high)):
+            assert end_wall_area(geo, seg, side) == pytest.approx(
+                float(mesh.area_faces[sel].sum()), rel=1e-4), (seg.name, side)
 
 
 def test_covered_end_wall_no_longer_convects(base, bench):
@@ -135,7 +149,7 @@ def test_covered_end_wall_no_longer_convects(base, bench):
         sel = ((lk["name_a"] == seg) & (lk["type_id"] == int(CT.HOUSING_AMBIENT)))
         return lk.loc[sel, "area_m2"].max()
     segs = {s.name: s for s in bench.geometry.segments}
-    covered = 0.5 * end_wall_area(segs["H1,1"], "y_min")
+    covered = 0.5 * end_wall_area(bench.geometry, segs["H1,1"], "y_min")
     assert vertical(bench.network, "H1,1") == pytest.approx(
         vertical(base.network, "H1,1") - covered, rel=1e-12)
 
