@@ -10,7 +10,8 @@ avoided on purpose: it copies a parent that may hold threads (numba/OpenMP/TBB p
 tqdm's monitor, Dask's event loop) and an open SQLite connection, which can deadlock or
 corrupt the child; forkserver forks each worker from a clean, single-threaded server.
 Each worker receives ``spec.evaluate`` once (pool initializer), tasks carry only the
-design. Every worker loads the compiled solver kernels in its initializer
+design. Every worker runs one native compute thread (:mod:`optimizer.worker_env`: BLAS and
+OpenMP thread counts of 1 unless set) and loads the compiled solver kernels in its initializer
 (:func:`thermal_core.solver.warm.warm_kernels`) and the pool starts all its workers when it
 is made, so they load while the run sets up and no design waits for numba; the pool lives
 until the run ends (one pool for all generations). ``scheduler="tcp://host:port"`` sends
@@ -45,6 +46,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from optimizer.records import STATUS_FAILED, EvaluationRecord, evaluate_design, format_error
 from optimizer.scratch import PoolScratch, remove_parent_scratch
 from optimizer.spec import ProblemSpec
+from optimizer.worker_env import single_thread_workers
 from thermal_core.errors import ConfigError, InputError
 from thermal_core.solver.warm import warm_kernels
 
@@ -157,6 +159,7 @@ class _Pool:
         if start_method == "forkserver":  # workers fork with the simulation imported
             self.ctx.set_forkserver_preload(list(FORKSERVER_PRELOAD))
         self.scratch = PoolScratch()  # multiprocessing's temp dir (not a pymp-* left behind)
+        single_thread_workers()  # one BLAS/OpenMP thread per worker (optimizer.worker_env)
         try:
             self.pool = self._new_pool()
         except BaseException:

@@ -63,6 +63,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -83,7 +84,7 @@ from thermal_core.correlations.rotating import (
 )
 from thermal_core.network.types import ConnectionType
 from thermal_core.properties.air import air_properties
-from thermal_core.properties.mixture import mist_properties
+from thermal_core.properties.mixture import MistProperties, mist_properties
 
 __all__ = [
     "LinkTable",
@@ -170,6 +171,13 @@ class ConductanceState:
     k_oil: np.ndarray
     cp_oil: np.ndarray
 
+    @cached_property
+    def mist(self) -> MistProperties:
+        """Mist properties of every oil space at every step, (steps, n_oil) each: evaluated
+        once per state and gathered per link (:func:`_mist`)."""
+        return mist_properties(self.alpha_oil, self.T_oil_K, self.rho_oil, self.nu_oil,
+                               self.k_oil, self.cp_oil)
+
 
 def _cond(L, ka, kb, A):
     return A / (0.5 * L / ka + 0.5 * L / kb)
@@ -180,10 +188,10 @@ def _surface_speed(lt: LinkTable, st: ConductanceState, idx):
     return w, w * lt.radius[idx]
 
 
-def _mist(lt: LinkTable, st: ConductanceState, idx):
+def _mist(lt: LinkTable, st: ConductanceState, idx) -> MistProperties:
+    """Mist properties of the oil space of every link ``idx``, (steps, len(idx))."""
     o = lt.oil[idx]
-    return mist_properties(st.alpha_oil[:, o], st.T_oil_K[:, o], st.rho_oil[:, o],
-                           st.nu_oil[:, o], st.k_oil[:, o], st.cp_oil[:, o])
+    return MistProperties(*(f[:, o] for f in st.mist))
 
 
 def _h_shaft_oil(lt, st, idx):
