@@ -103,12 +103,21 @@ def node_powers(model, load: LoadState, T_C: np.ndarray):
                       T_seal_K=T_K[:, net.seal_node])
     names, P = model.allocator.allocate(res)
     P_nodes = np.zeros((ls.steps, net.n))
-    np.add.at(P_nodes, (slice(None), net.index_of(names)), P)
+    _add_columns(P_nodes, net.index_of(names), P)
     if model.drive_unit is not None:
         _, names, P = model.drive_unit.node_powers(ls.input_speed_rad_s, ls.input_torque_Nm,
                                                    T_C, net.index_of)
-        np.add.at(P_nodes, (slice(None), net.index_of(names)), P)
+        _add_columns(P_nodes, net.index_of(names), P)
     return res, P_nodes
+
+
+def _add_columns(out: np.ndarray, cols: np.ndarray, values: np.ndarray) -> None:
+    """``out[:, cols] += values`` with repeated columns summed (``np.add.at``, which is an
+    order of magnitude slower, only where a column repeats)."""
+    if np.unique(cols).size == cols.size:
+        out[:, cols] += values
+    else:
+        np.add.at(out, (slice(None), cols), values)
 
 
 def operating_state(model, load, T_C, *, ambient_C: float | None = None,
@@ -145,7 +154,8 @@ def operating_state(model, load, T_C, *, ambient_C: float | None = None,
         G = conductances_at_band_end(model, G, convection.removeprefix("band_"),
                                      cs.air_speed)
     props = {k: getattr(cs, k) for k in ("rho_oil", "nu_oil", "k_oil", "cp_oil")}
-    Cdot = capacity_flows(model.network, load.oil.alpha, props, cs.T_oil_K, load.omega)
+    Cdot = capacity_flows(model.network, load.oil.alpha, props, cs.T_oil_K, load.omega,
+                          mist=cs.mist)
     res, P = node_powers(model, load, T_C)
     return OperatingState(load, T_C, G, Cdot, res, P)
 

@@ -28,6 +28,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
+from scipy import sparse
 
 from thermal_core.errors import InputError
 from thermal_core.losses.bearings import bearing_heat_split_jungnickel
@@ -179,6 +180,9 @@ class LossAllocator:
                 A[i, col[n]] += v
         self.node_names = tuple(names)
         self.matrix = A
+        # its transpose as a sparse matrix: a node takes one to three components, and the
+        # dense product of (steps, components) with it is slow once BLAS goes multi-threaded
+        self._sparse_T = sparse.csr_matrix(A.T)
 
     def allocate(self, losses: LossResult | Any) -> tuple[tuple[str, ...], np.ndarray]:
         """Node powers for every step.
@@ -199,7 +203,7 @@ class LossAllocator:
             raise InputError(
                 f"losses: {L.shape[1]} components, the model has {self.matrix.shape[0]}"
             )
-        return self.node_names, L @ self.matrix
+        return self.node_names, np.asarray((self._sparse_T @ L.T).T)
 
 
 def _row(parts: list[tuple[str, float | None]]) -> dict[str, float]:

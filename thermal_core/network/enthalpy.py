@@ -76,7 +76,7 @@ def axial_exchange_volume_rate(surface_speed, area, factor=AXIAL_EXCHANGE_FACTOR
 
 
 def capacity_flows(net, alpha_oil: np.ndarray, props: dict, T_oil_K: np.ndarray,
-                   omega: np.ndarray) -> np.ndarray:
+                   omega: np.ndarray, mist=None) -> np.ndarray:
     """Capacity rates of all flows of a network for all steps [W/K] (paper Eq. 8).
 
     Parameters
@@ -89,6 +89,10 @@ def capacity_flows(net, alpha_oil: np.ndarray, props: dict, T_oil_K: np.ndarray,
         Oil ``rho_oil``, ``nu_oil``, ``k_oil``, ``cp_oil`` at ``T_oil_K`` (steps, n_oil).
     omega : ndarray (steps, n_shafts)
         Shaft speeds [rad/s].
+    mist : MistProperties, optional
+        The mist properties of every oil-air subspace (steps, n_oil) when already evaluated
+        (:attr:`thermal_core.network.conductances.ConductanceState.mist`); else from the
+        arguments above.
 
     Returns
     -------
@@ -107,12 +111,13 @@ def capacity_flows(net, alpha_oil: np.ndarray, props: dict, T_oil_K: np.ndarray,
     if not oil.any():
         return out
     kind, param = net.flow_kind[oil], net.flow_param[oil]
+    if mist is None:
+        mist = mist_properties(alpha_oil, T_oil_K, props["rho_oil"], props["nu_oil"],
+                               props["k_oil"], props["cp_oil"])
     rho_cp = 0.0
     for ends in (net.flow_from[oil], net.flow_to[oil]):
         o = np.searchsorted(net.oil_nodes, ends)
-        mp = mist_properties(alpha_oil[:, o], T_oil_K[:, o], props["rho_oil"][:, o],
-                             props["nu_oil"][:, o], props["k_oil"][:, o], props["cp_oil"][:, o])
-        rho_cp = rho_cp + 0.5 * mp.rho * mp.cp
+        rho_cp = rho_cp + 0.5 * mist.rho[:, o] * mist.cp[:, o]
     Q = np.zeros((steps, kind.size))
     mesh = kind == 0
     if mesh.any():
