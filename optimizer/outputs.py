@@ -2,7 +2,8 @@
 
 ``evaluations.csv``, ``pareto.csv`` (feasible non-dominated designs of the whole
 archive), ``generations.csv`` and ``run.json``; see :func:`write_outputs`. Reports read
-only these files (:mod:`optimizer.report`).
+only these files (:mod:`optimizer.report`); the four are written under the tables lock
+(:mod:`optimizer.tables_lock`), so that a report reads the four of one rewrite.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import pandas as pd
 from optimizer import pareto as _pareto
 from optimizer.archive import Archive, atomic_write
 from optimizer.records import STATUS_FAILED, to_jsonable
+from optimizer.tables_lock import tables_lock
 
 __all__ = ["write_outputs", "versions", "TableCopy"]
 
@@ -64,10 +66,7 @@ def write_outputs(arch: Archive) -> dict:
 
     F = df[objectives].to_numpy(dtype=float) if objectives else np.empty((len(df), 0))
     mask = _pareto.pareto_mask(F, df["feasible"].to_numpy(bool)) if len(df) else np.zeros(0, bool)
-    atomic_write(run_dir / "evaluations.csv", df.to_csv(index=False))
-    atomic_write(run_dir / "pareto.csv", df[mask].to_csv(index=False))
     gens = arch.generations()
-    atomic_write(run_dir / "generations.csv", gens.to_csv(index=False))
 
     n_eval = len(df)
     n_failed = int((df["status"] == STATUS_FAILED).sum())
@@ -96,7 +95,13 @@ def write_outputs(arch: Archive) -> dict:
         },
     )
     info = to_jsonable(info)
-    atomic_write(run_dir / "run.json", json.dumps(info, indent=2, allow_nan=False))
+    tables = {"evaluations.csv": df.to_csv(index=False),
+              "pareto.csv": df[mask].to_csv(index=False),
+              "generations.csv": gens.to_csv(index=False),
+              "run.json": json.dumps(info, indent=2, allow_nan=False)}
+    with tables_lock(run_dir, exclusive=True):  # readers see the four of one rewrite
+        for name, text in tables.items():
+            atomic_write(run_dir / name, text)
     return info
 
 

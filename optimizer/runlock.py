@@ -3,8 +3,9 @@
 A run (``optimize --out``, ``optimize --resume``) and ``repair`` hold the lock while they
 write; a second writer on the same directory stops at once with a one-line
 :class:`~thermal_core.errors.InputError` naming the directory and the PID that holds it.
-Readers (``report``, ``export-design``) take no lock: SQLite's WAL mode lets them read
-while the run commits.
+Readers (``report``, ``export-design``) take no run lock: SQLite's WAL mode lets them read
+while the run commits, and the tables are read as one set under the shared tables lock
+(:mod:`optimizer.tables_lock`).
 
 The lock is an advisory ``flock`` on ``run.lock``, whose content names the holder (PID,
 host, start time). The kernel drops the lock when its process dies, also by ``kill -9``,

@@ -18,7 +18,9 @@ import pandas as pd
 from optimizer.archive import Archive, is_run_dir
 from optimizer.pareto import knee_point
 from optimizer.report.quantities import quantity
+from optimizer.runlock import RunLock, lock_holder
 from optimizer.spec import Variable
+from optimizer.tables_lock import tables_lock
 from thermal_core.errors import InputError
 
 __all__ = ["REQUIRED_FILES", "Run", "load_run", "design_name", "truthy"]
@@ -95,7 +97,12 @@ def _read_files(run_dir: Path) -> None:
     if missing and is_run_dir(run_dir):
         from optimizer.outputs import write_outputs
 
-        with Archive.open(run_dir) as arch:
+        holder = lock_holder(run_dir)
+        if holder:  # a live run writes them after its first generation; do not race it
+            raise InputError(f"{run_dir}: PID {holder['pid']} ({holder.get('command', 'a run')})"
+                             f" is writing it and has not written its tables yet (missing "
+                             f"{', '.join(missing)}); report again after its first generation")
+        with RunLock(run_dir, "report"), Archive.open(run_dir) as arch:
             write_outputs(arch)
         missing = [f for f in REQUIRED_FILES if not (run_dir / f).is_file()]
     if missing:
@@ -133,6 +140,11 @@ def load_run(run_dir: str | os.PathLike) -> Run:
     if not run_dir.is_dir():
         raise InputError(f"{run_dir}: not a run directory (no such directory)")
     _read_files(run_dir)
+    with tables_lock(run_dir, exclusive=False):  # the four files of one rewrite
+        return _read_run(run_dir)
+
+
+def _read_run(run_dir: Path) -> Run:
     try:
         info = json.loads((run_dir / "run.json").read_text(encoding="utf-8"))
         problem = info["problem"]

@@ -100,7 +100,8 @@ def test_second_writer_fails_at_once_report_reads_and_a_killed_lock_is_taken_ove
         assert rc == 2 and str(run_dir) in msg and f"PID {proc.pid}" in msg
         rc, msg = _one_line(capsys, ["repair", str(run_dir)])
         assert rc == 2 and f"locked by PID {proc.pid}" in msg
-        assert main(["report", str(run_dir)]) == 0  # a reader: no lock needed
+        _wait(lambda: (run_dir / "run.json").is_file(), proc)  # its first tables
+        assert main(["report", str(run_dir)]) == 0  # a reader: no run lock needed
         assert (run_dir / "report.html").is_file()
         assert lock_holder(run_dir)["pid"] == proc.pid  # the run still holds it
     finally:
