@@ -10,9 +10,10 @@ compiled structure of the network) lives on the model too.
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from pathlib import Path
 
-__all__ = ["GearboxModel", "as_model"]
+__all__ = ["GearboxModel", "as_model", "shared_compiled", "SHARED_TOPOLOGIES"]
 
 
 class GearboxModel:
@@ -95,19 +96,41 @@ class GearboxModel:
         return self.gearbox.config
 
     def compiled(self, problem, ordering: str = "auto"):
-        """The solver's compiled structure for ``problem`` (built once per topology and
-        ordering, kept on this model)."""
-        from thermal_core.solver import CompiledNetwork
-
+        """The solver's compiled structure for ``problem``: built once per topology and
+        ordering in a process and shared by every model of that topology (the designs of
+        one study differ in dimensions, not in nodes and links; :func:`shared_compiled`)."""
         key = (problem.topology_key(), ordering)
         net = self._compiled.get(key)
         if net is None:
-            net = self._compiled[key] = CompiledNetwork(problem, ordering)
+            net = self._compiled[key] = shared_compiled(problem, ordering)
         return net
 
     def __repr__(self) -> str:
         return (f"GearboxModel({self.name!r}: {self.network.n} nodes, "
                 f"{len(self.network.links)} links)")
+
+
+#: Most topologies whose compiled structure a process keeps (least recently used dropped).
+SHARED_TOPOLOGIES = 16
+
+_SHARED: OrderedDict = OrderedDict()
+
+
+def shared_compiled(problem, ordering: str = "auto"):
+    """The :class:`~thermal_core.solver.CompiledNetwork` of ``problem``'s topology (ordering,
+    sparsity, symbolic LU), built on first use and kept for the next problem of the same
+    topology in this process (at most :data:`SHARED_TOPOLOGIES`). The structure depends only
+    on the nodes, the link ends and the flow ends, never on the values of a problem."""
+    from thermal_core.solver import CompiledNetwork
+
+    key = (problem.topology_key(), ordering)
+    net = _SHARED.get(key)
+    if net is None:
+        net = _SHARED[key] = CompiledNetwork(problem, ordering)
+    _SHARED.move_to_end(key)
+    while len(_SHARED) > max(SHARED_TOPOLOGIES, 1):
+        _SHARED.popitem(last=False)
+    return net
 
 
 def as_model(gearbox_or_model) -> GearboxModel:

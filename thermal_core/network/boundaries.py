@@ -136,8 +136,9 @@ def _shaft_end(cfg, geo, nodes_all: pd.DataFrame, side: str):
     ct = geo.contacts
     shaft_of = dict(zip(nodes_all["name"], nodes_all["element"], strict=True))
     y_of = dict(zip(nodes_all["name"], nodes_all["y_m"], strict=True))
-    fins = [(i, r) for i, r in ct.iterrows() if r["role_a"] == "shaft_segment"
-            and r["role_b"] == "ambient" and shaft_of.get(r["node_a"]) == cfg.input_shaft]
+    sel = ((ct["role_a"] == "shaft_segment") & (ct["role_b"] == "ambient")
+           & (ct["node_a"].map(shaft_of) == cfg.input_shaft))
+    fins = [(i, ct.loc[i]) for i in ct.index[sel.to_numpy()]]
     if not fins:
         raise ConfigError("boundaries.input_shaft.kind", cfg.boundaries.input_shaft.kind,
                           f"shaft {cfg.input_shaft!r} has no end outside the housing")

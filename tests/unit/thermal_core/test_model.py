@@ -34,7 +34,24 @@ def test_compiled_structure_lives_on_the_model(id3):
     assert next(iter(id3._compiled.values())) is first  # same topology: reused
     assert id3.compiled(res.problem) is first
     other = GearboxModel(id3.gearbox)
-    assert other.compiled(res.problem) is not first    # another model keeps its own
+    assert other.compiled(res.problem) is first    # another model of the topology shares it
+
+
+def test_compiled_structure_is_built_once_per_topology(id3, monkeypatch):
+    import thermal_core.model as model_mod
+
+    monkeypatch.setattr(model_mod, "_SHARED", model_mod.OrderedDict())
+    pb = simulate(id3, StationaryLoad(3000.0, 50.0, 30.0)).problem
+    first = model_mod.shared_compiled(pb)
+    # another design: other values on the same nodes and links -> the same structure
+    pb2 = simulate(GearboxModel(id3.gearbox), StationaryLoad(1000.0, 20.0, 10.0)).problem
+    assert model_mod.shared_compiled(pb2) is first and len(model_mod._SHARED) == 1
+    bench = simulate(GearboxModel("vw_id3"), StationaryLoad(1000.0, 20.0, 10.0)).problem
+    assert bench.topology_key() != pb.topology_key()
+    assert model_mod.shared_compiled(bench) is not first and len(model_mod._SHARED) == 2
+    monkeypatch.setattr(model_mod, "SHARED_TOPOLOGIES", 1)
+    model_mod.shared_compiled(pb)  # used last: the bench's structure is dropped
+    assert list(model_mod._SHARED.values()) == [first]
 
 
 def test_summary_is_typed_and_dict_round_trips(id3):
