@@ -206,14 +206,27 @@ def nu_horizontal_plate_vdi(Pr, Gr, buoyancy=True):
     >>> float(nu_horizontal_plate_vdi(5.54, 3.21e8, False))
     39.16864971535617
     """
-    Pr = np.asarray(Pr, dtype=float)
-    Ra = Pr * np.asarray(Gr, dtype=float)
-    f2 = (1.0 + (0.322 / Pr) ** 0.55) ** (20.0 / 11.0)
-    Raf2 = Ra * f2
-    up = np.where(Raf2 < 7e4, 0.766 * Raf2**0.2, 0.15 * Raf2 ** (1.0 / 3.0))
-    f1 = (1.0 + (0.492 / Pr) ** (9.0 / 16.0)) ** (-16.0 / 9.0)
-    down = 0.6 * (Ra * f1) ** 0.2
-    return np.where(np.asarray(buoyancy, dtype=bool), up, down)
+    Pr, Gr, assisted = np.broadcast_arrays(np.asarray(Pr, dtype=float),
+                                           np.asarray(Gr, dtype=float),
+                                           np.asarray(buoyancy, dtype=bool))
+    Ra = Pr * Gr
+    Nu = np.empty(Ra.shape)
+    # each element through its own branch only (the fractional powers are the cost)
+    Nu[assisted] = _vdi_assisted(Pr[assisted], Ra[assisted])
+    stable = ~assisted
+    f1 = (1.0 + (0.492 / Pr[stable]) ** (9.0 / 16.0)) ** (-16.0 / 9.0)
+    Nu[stable] = 0.6 * (Ra[stable] * f1) ** 0.2
+    return Nu
+
+
+def _vdi_assisted(Pr: np.ndarray, Ra: np.ndarray) -> np.ndarray:
+    """The buoyancy-assisted VDI plate (1-D arrays): laminar below Ra f_2 = 7e4."""
+    Raf2 = Ra * (1.0 + (0.322 / Pr) ** 0.55) ** (20.0 / 11.0)
+    Nu = np.empty(Raf2.shape)
+    lam = Raf2 < 7e4
+    Nu[lam] = 0.766 * Raf2[lam] ** 0.2
+    Nu[~lam] = 0.15 * Raf2[~lam] ** (1.0 / 3.0)
+    return Nu
 
 
 def L_horizontal_plate_vdi(a, b):
