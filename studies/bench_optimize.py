@@ -6,7 +6,10 @@ prints evaluations per second of each and their ratio. Before that it measures t
 first-design latency of a fresh pool worker: from making a 1-worker pool to the first
 design's record, and the worker's own evaluation time of its first and second design (a
 worker loads the compiled solver at start, :func:`thermal_core.solver.warm.warm_kernels`,
-so its first design should cost what its second does).
+so its first design should cost what its second does). Each run also reports the peak of
+the resident memory of all its processes together (the run, the forkserver and the workers:
+the sum of their proportional set sizes, shared pages counted once, sampled every 0.2 s from
+``/proc``; Linux only, else not shown).
 
 Run: ``python studies/bench_optimize.py [--pop N] [--gens N] [--quick] [--out DIR]``.
 """
@@ -15,7 +18,9 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -40,13 +45,75 @@ def fresh_worker(spec) -> dict:
             "second_eval_s": second.eval_time_s}
 
 
+def _rss_kib(pid: int) -> int:
+    """Proportional resident memory of a process [KiB]: its own pages plus its share of the
+    pages it shares (a forked worker's copy-on-write pages are counted once over all), from
+    ``/proc/PID/smaps_rollup``; 0 when unreadable."""
+    try:
+        with open(f"/proc/{pid}/smaps_rollup") as fh:
+            return next((int(line.split()[1]) for line in fh if line.startswith("Pss:")), 0)
+    except (OSError, ValueError):
+        return 0
+
+
+def _descendants(root: int) -> list[int]:
+    """``root`` and every process below it (from the parent PIDs in ``/proc``)."""
+    parent = {}
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                with open(f"/proc/{d}/stat") as fh:
+                    parent[int(d)] = int(fh.read().rsplit(")", 1)[1].split()[1])
+            except (OSError, ValueError, IndexError):
+                continue
+    out, todo = [], [root]
+    while todo:
+        p = todo.pop()
+        out.append(p)
+        todo.extend(c for c, pp in parent.items() if pp == p)
+    return out
+
+
+class ResidentPeak:
+    """Peak of the summed proportional resident memory of this process and its descendants
+    [MiB]."""
+
+    def __init__(self, every_s: float = 0.2):
+        self.every_s, self.peak_mib = every_s, None
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._sample, daemon=True)
+
+    def _sample(self) -> None:
+        while not self._stop.is_set():
+            total = sum(_rss_kib(p) for p in _descendants(os.getpid())) / 1024.0
+            self.peak_mib = max(self.peak_mib or 0.0, total)
+            self._stop.wait(self.every_s)
+
+    def __enter__(self) -> ResidentPeak:
+        if os.path.isdir("/proc/self"):
+            self._thread.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._stop.set()
+        if self._thread.is_alive():
+            self._thread.join()
+
+
 def run(spec, workers: int, pop: int, gens: int, root: Path) -> dict:
     t0 = time.perf_counter()
-    res = run_optimization(spec, pop_size=pop, n_gen=gens, seed=1, workers=workers,
-                           out_dir=root / f"w{workers}", progress=False)
+    with ResidentPeak() as mem:
+        res = run_optimization(spec, pop_size=pop, n_gen=gens, seed=1, workers=workers,
+                               out_dir=root / f"w{workers}", progress=False)
     wall = time.perf_counter() - t0
     n = res.n_evaluations
-    return {"workers": workers, "evaluations": n, "wall_s": wall, "per_s": n / wall}
+    return {"workers": workers, "evaluations": n, "wall_s": wall, "per_s": n / wall,
+            "peak_resident_MiB": mem.peak_mib}
+
+
+def _mem(row: dict) -> str:
+    peak = row["peak_resident_MiB"]
+    return "" if peak is None else f" (peak resident, all processes, {peak:.0f} MiB)"
 
 
 def main(argv=None) -> int:
@@ -68,7 +135,7 @@ def main(argv=None) -> int:
     print(f"GA pop {pop} x {gens} generations: "
           + " | ".join(f"{r['workers']} worker{'s' if r['workers'] > 1 else ''}: "
                        f"{r['evaluations']} evaluations in {r['wall_s']:.1f} s = "
-                       f"{r['per_s']:.2f} /s" for r in rows)
+                       f"{r['per_s']:.2f} /s" + _mem(r) for r in rows)
           + f" | 2 workers / 1 worker = {two['per_s'] / one['per_s']:.2f}x")
     if a.out:
         a.out.mkdir(parents=True, exist_ok=True)
