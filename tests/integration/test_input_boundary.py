@@ -127,6 +127,17 @@ def test_simulate_step_limit(tmp_path, capsys, flags, expected):
     _rejects(capsys, ["simulate", "vw_id3", *flags, "--out", tmp_path / "o"], expected)
 
 
+@pytest.mark.parametrize("flags, expected", [
+    (["--duration-s", "1e12"], "--duration-s = 1e+12: applies to a stationary load"),
+    (["--cycle", "wltc3b", "--torque-Nm", "50"], "--torque-Nm = 50: applies to a stationary"),
+    (["--speed-rpm", "1000", "--torque-Nm", "10", "--repeat", "3"], "--repeat = 3: repeats a"),
+])
+def test_flags_of_the_other_load_kind_are_refused(tmp_path, capsys, flags, expected):
+    """A flag that does not apply to the chosen load is named, not silently ignored."""
+    _rejects(capsys, ["simulate", "vw_id3", *flags, "--out", tmp_path / "o"], expected)
+    assert not (tmp_path / "o").exists()
+
+
 def test_cycle_row_limit(tmp_path, capsys):
     c = tmp_path / "long.csv"
     c.write_text("time_s,speed_kmh\n" + "".join(f"{i},0\n" for i in range(1_000_000)))

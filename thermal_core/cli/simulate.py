@@ -33,7 +33,8 @@ def add_arguments(p):
                      help="stationary input speed, 0..30000")
     p.add_argument("--torque-Nm", type=float, default=None,
                    help="stationary input torque, -5000..5000")
-    p.add_argument("--duration-s", type=float, default=3600.0, help="stationary duration")
+    p.add_argument("--duration-s", type=float, default=None,
+                   help=f"stationary duration (default {STATIONARY_DURATION_S:g} s)")
     p.add_argument("--repeat", type=int, default=1, help="repeat the cycle K times, 1..10000")
     p.add_argument("--dt-s", type=float, default=1.0, help="time step [s], (0, 3600]")
     p.add_argument("--method", default="trbdf2", help="trbdf2 (default), euler or paper")
@@ -45,6 +46,9 @@ def add_arguments(p):
     p.add_argument("--ambient-C", type=float, default=None, help="ambient temperature, -60..150")
     p.add_argument("--out", required=True, type=Path, help="output directory")
 
+
+#: Duration of a stationary load point without ``--duration-s`` [s].
+STATIONARY_DURATION_S = 3600.0
 
 _FLAG_RANGES = {"dt_s": (0.0, 3600.0), "repeat": (1, 10000), "start_temp_C": (-60.0, 300.0),
                 "ambient_C": (-60.0, 150.0)}
@@ -60,14 +64,29 @@ def _check_flags(args) -> None:
                              f"{'(' if key == 'dt_s' else '['}{lo:g}, {hi:g}]")
 
 
-def load_case_from_args(args):
-    _check_flags(args)
+def _check_load_flags(args) -> None:
+    """No flag of the other kind of load: a stationary point takes no ``--repeat``, a cycle
+    no ``--torque-Nm`` or ``--duration-s`` (its duration is its own)."""
     if args.speed_rpm is not None:
         if args.torque_Nm is None:
             raise InputError("--torque-Nm = <missing>: a stationary load needs --speed-rpm and "
                              "--torque-Nm")
-        load = StationaryLoad(args.speed_rpm, args.torque_Nm, args.duration_s, args.dt_s)
-        return load
+        if args.repeat != 1:
+            raise InputError(f"--repeat = {args.repeat}: repeats a cycle; a stationary load "
+                             "(--speed-rpm) sets its length with --duration-s")
+        return
+    for flag, v in (("--torque-Nm", args.torque_Nm), ("--duration-s", args.duration_s)):
+        if v is not None:
+            raise InputError(f"{flag} = {v:g}: applies to a stationary load (with --speed-rpm);"
+                             " a cycle has its own speeds and duration (--repeat repeats it)")
+
+
+def load_case_from_args(args):
+    _check_flags(args)
+    _check_load_flags(args)
+    if args.speed_rpm is not None:
+        duration = STATIONARY_DURATION_S if args.duration_s is None else args.duration_s
+        return StationaryLoad(args.speed_rpm, args.torque_Nm, duration, args.dt_s)
     return CycleLoad(args.cycle or "wltc3b", repeat=args.repeat, dt_s=args.dt_s)
 
 
