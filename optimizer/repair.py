@@ -5,8 +5,10 @@ as each one finishes) and in ``evaluations.csv`` (rewritten after every generati
 the end). :func:`repair_run` takes the write lock and then
 
 1. opens the archive; a damaged one is moved aside (``archive.sqlite.damaged``), the rows
-   it still yields are salvaged and a new archive is built from them, ``evaluations.csv``,
-   ``generations.csv`` and ``run.json`` (the run's problem, seed and sizes);
+   it still yields are salvaged (a table that cannot be read whole by ranges of its key,
+   so a damaged page costs only its own rows) and a new archive is built from them,
+   ``evaluations.csv``, ``generations.csv`` and ``run.json`` (the run's problem, seed and
+   sizes);
 2. adds to the archive every evaluation of ``evaluations.csv`` it lacks (by design hash,
    under its own id where that is free), so no finished evaluation is lost; a truncated
    last row is dropped (its numbers may be cut short);
@@ -71,21 +73,24 @@ def _read_json(path: Path) -> dict | None:
 
 
 def _salvage(path: Path) -> dict:
-    """What a damaged SQLite archive still yields: meta, evaluation and generation rows."""
+    """What a damaged SQLite archive still yields: meta, evaluation and generation rows.
+
+    A table that cannot be read whole is read by ranges of its integer key, halved around
+    every range that fails (:func:`_readable_rows`), so rows on intact pages survive a
+    damaged page of the same table.
+    """
     found = {"meta": {}, "evaluations": [], "generations": []}
     try:
         conn = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
     except sqlite3.Error:
         return found
-    queries = {"meta": "SELECT key, value_json FROM meta",
-               "evaluations": f"SELECT id, {Archive._COLS}, created_at FROM evaluations",
-               "generations": "SELECT * FROM generations"}
+    queries = {"meta": ("SELECT key, value_json FROM meta", None),
+               "evaluations": (f"SELECT id, {Archive._COLS}, created_at FROM evaluations",
+                               "id"),
+               "generations": ("SELECT * FROM generations", "gen")}
     try:
-        for table, sql in queries.items():
-            try:
-                rows = conn.execute(sql).fetchall()
-            except sqlite3.Error:
-                continue
+        for table, (sql, key) in queries.items():
+            rows = _readable_rows(conn, sql, key, table)
             if table == "meta":
                 found["meta"] = {k: json.loads(v) for k, v in rows}
             elif table == "evaluations":
@@ -97,6 +102,37 @@ def _salvage(path: Path) -> dict:
     finally:
         conn.close()
     return found
+
+
+#: Largest key range searched when a table's largest key cannot be read (ids of a run
+#: count up from 1; a run of more evaluations is read up to its readable maximum).
+SALVAGE_KEY_LIMIT = 1 << 24
+
+
+def _readable_rows(conn, sql: str, key: str | None, table: str) -> list:
+    """Every row of ``sql`` that SQLite can still read: all at once, else (with an integer
+    primary ``key``) by key ranges, a failing range split in halves down to single keys.
+    A damaged page costs its own rows and about two queries per level of the halving."""
+    try:
+        return conn.execute(sql).fetchall()
+    except sqlite3.Error:
+        if key is None:
+            return []
+    try:
+        hi = conn.execute(f"SELECT max({key}) FROM {table}").fetchone()[0]
+    except sqlite3.Error:
+        hi = None
+    hi = SALVAGE_KEY_LIMIT if hi is None else int(hi)
+    rows, todo = [], [(0, hi)]
+    while todo:
+        lo, up = todo.pop()
+        try:
+            rows += conn.execute(f"{sql} WHERE {key} BETWEEN ? AND ?", (lo, up)).fetchall()
+        except sqlite3.Error:
+            if lo < up:
+                mid = (lo + up) // 2
+                todo += [(mid + 1, up), (lo, mid)]  # the lower half first
+    return rows
 
 
 def _salvaged_row(row):
