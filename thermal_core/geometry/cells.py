@@ -28,7 +28,8 @@ import math
 
 import numpy as np
 
-__all__ = ["fit_weights", "segment_weights", "oil_weights", "radical_line"]
+__all__ = ["fit_weights", "segment_weights", "oil_weights", "oil_weights_at",
+           "radical_line"]
 
 
 def fit_weights(n: int, pairs: list[tuple[int, int, float]]) -> np.ndarray:
@@ -69,9 +70,9 @@ def segment_weights(centers: np.ndarray, r_max: np.ndarray, extents: np.ndarray)
     return fit_weights(n, pairs)
 
 
-def oil_weights(gearbox, y: float) -> np.ndarray:
-    """Power weights of the oil-space split at axial position ``y`` (pitch-point planes) [m2]."""
-    n = len(gearbox.groups)
+def _oil_pairs(gearbox, y: float) -> tuple[tuple[int, int, float], ...]:
+    """``(i, j, w_i - w_j)`` of every pair of groups joined by a stage: the stage nearest
+    to ``y`` sets the pitch-point plane."""
     best: dict[tuple[int, int], tuple[float, float]] = {}
     for st in gearbox.stages:
         gi = gearbox.index[st.pinion.name][0] - 1
@@ -85,7 +86,25 @@ def oil_weights(gearbox, y: float) -> np.ndarray:
             delta = -delta
         if key not in best or dist < best[key][0]:
             best[key] = (dist, delta)
-    return fit_weights(n, [(i, j, v[1]) for (i, j), v in best.items()])
+    return tuple((i, j, v[1]) for (i, j), v in best.items())
+
+
+def oil_weights(gearbox, y: float) -> np.ndarray:
+    """Power weights of the oil-space split at axial position ``y`` (pitch-point planes) [m2]."""
+    return fit_weights(len(gearbox.groups), list(_oil_pairs(gearbox, y)))
+
+
+def oil_weights_at(gearbox, ys) -> list[np.ndarray]:
+    """:func:`oil_weights` at every axial position of ``ys`` [m2]; positions with the same
+    pitch-point planes share one fit (each gets its own copy)."""
+    fits: dict[tuple, np.ndarray] = {}
+    out = []
+    for y in ys:
+        pairs = _oil_pairs(gearbox, y)
+        if pairs not in fits:
+            fits[pairs] = fit_weights(len(gearbox.groups), list(pairs))
+        out.append(fits[pairs].copy())
+    return out
 
 
 def radical_line(ci, cj, wi: float, wj: float) -> tuple[np.ndarray, float]:

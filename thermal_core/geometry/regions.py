@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from thermal_core.geometry.arrangement import AMBIENT, Slab
-from thermal_core.geometry.cells import oil_weights, segment_weights
+from thermal_core.geometry.cells import oil_weights_at, segment_weights
 from thermal_core.geometry.tolerance import tol
 
 __all__ = ["Node", "Registry", "build_registry", "build_slabs", "oil_name", "segment_name"]
@@ -83,22 +83,74 @@ def build_registry(elements, zonings: dict) -> Registry:
     return Registry(nodes, parts)
 
 
-def _snapper(values: list[float]):
-    """Map radii within ``tol.length`` of each other onto one representative."""
+def _snapper(values: list[float]) -> np.ndarray:
+    """Representatives of radii: each is more than ``tol.length`` above the one before."""
     vals = np.unique(np.asarray(values, dtype=float))
     reps = []
     for v in vals:
         if not reps or v - reps[-1] > tol.length:
             reps.append(v)
-    reps = np.array(reps)
+    return np.array(reps)
 
-    def snap(r):
-        k = np.searchsorted(reps, r)
-        cand = [c for c in (k - 1, k) if 0 <= c < len(reps)]
-        best = min(cand, key=lambda c: abs(reps[c] - r))
-        return float(reps[best]) if abs(reps[best] - r) <= tol.length else float(r)
 
-    return snap
+def _snap(reps: np.ndarray, r) -> np.ndarray:
+    """Radii ``r`` within ``tol.length`` of a representative mapped onto the nearest one
+    (the lower one on a tie); the others unchanged."""
+    r = np.asarray(r, dtype=float)
+    if len(reps) == 0:
+        return r
+    k = np.searchsorted(reps, r)
+    lo, hi = np.clip(k - 1, 0, len(reps) - 1), np.clip(k, 0, len(reps) - 1)
+    d_lo = np.where(k >= 1, np.abs(reps[lo] - r), np.inf)
+    d_hi = np.where(k < len(reps), np.abs(reps[hi] - r), np.inf)
+    best = reps[np.where(d_hi < d_lo, hi, lo)]
+    return np.where(np.abs(best - r) <= tol.length, best, r)
+
+
+def _cuts(gearbox, profiles: dict, zonings: dict, region_parts, sump) -> list:
+    """Axial positions where any cross-section changes, merged within ``tol.length``."""
+    ys = set()
+    for s in gearbox.config.shafts:
+        ys.update((s.y, s.y_end))
+    for _, p in region_parts:
+        ys.update((p.y0, p.y1))
+    for gi in profiles:
+        ys.update(zonings[gi].boundaries)
+        ys.update(float(v) for v in profiles[gi].ys)
+        ys.update(float(v) for v in profiles[gi].ys_out)
+    if sump is not None:
+        ys.update(sump.cuts())
+    ys = sorted(ys)
+    cuts = [ys[0]]
+    for y in ys[1:]:
+        if y - cuts[-1] > tol.length:
+            cuts.append(y)
+    return cuts
+
+
+def _at(ys: np.ndarray, values: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Value of the piece containing each ``y`` (pieces ``ys``, clipped to the ends)."""
+    return values[np.clip(np.searchsorted(ys, y, side="right") - 1, 0, len(values) - 1)]
+
+
+def _group_columns(groups, profiles, zonings, registry, reps, ym):
+    """``present, rc, ro, oil_id, seg_id`` (S, G) of slabs with mid-planes ``ym``."""
+    ns, ng = len(ym), len(groups)
+    present = np.zeros((ns, ng), dtype=bool)
+    rc, ro = np.zeros((ns, ng)), np.zeros((ns, ng))
+    oil_id = np.full((ns, ng), -1, dtype=np.int64)
+    seg_id = np.full((ns, ng), -1, dtype=np.int64)
+    for k, gi in enumerate(groups):
+        zn, pr = zonings[gi], profiles[gi]
+        on = (zn.y0 < ym) & (ym < zn.y1)
+        present[:, k] = on
+        rc[on, k] = _snap(reps[k], _at(pr.ys, pr.r_inner, ym[on]))
+        ro[on, k] = _snap(reps[k], _at(pr.ys_out, pr.r_out, ym[on]))
+        for i in np.flatnonzero(on):
+            pos = zn.pos_at(ym[i])
+            oil_id[i, k] = registry.oil[(gi, pos)]
+            seg_id[i, k] = registry.seg[(gi, pos)]
+    return present, rc, ro, oil_id, seg_id
 
 
 def build_slabs(gearbox, elements, profiles: dict, zonings: dict, registry: Registry,
@@ -116,58 +168,34 @@ def build_slabs(gearbox, elements, profiles: dict, zonings: dict, registry: Regi
     """
     groups = [g.index for g in gearbox.groups]
     centers = np.array([(g.x, g.z) for g in gearbox.groups], dtype=float)
-    ng = len(groups)
     region_parts = [(i, p) for i, p in registry.parts.items() if p.region]
-    snaps = []
+    reps = []
     for gi in groups:
         vals = [v for _, p in region_parts if p.group == gi for v in (p.r_in, p.r_out)]
         pr = profiles[gi]
         vals += list(pr.r_inner) + list(pr.r_outer)
-        snaps.append(_snapper(vals))
-    ys = set()
-    for s in gearbox.config.shafts:
-        ys.update((s.y, s.y_end))
-    for _, p in region_parts:
-        ys.update((p.y0, p.y1))
-    for gi in groups:
-        ys.update(zonings[gi].boundaries)
-        ys.update(float(v) for v in profiles[gi].ys)
-        ys.update(float(v) for v in profiles[gi].ys_out)
-    if sump is not None:
-        ys.update(sump.cuts())
-    ys = sorted(ys)
-    cuts = [ys[0]]
-    for y in ys[1:]:
-        if y - cuts[-1] > tol.length:
-            cuts.append(y)
+        reps.append(_snapper(vals))
+    cuts = _cuts(gearbox, {gi: profiles[gi] for gi in groups}, zonings, region_parts, sump)
     r_max = np.array([profiles[gi].r_outer_max for gi in groups])
     extents = np.array([(zonings[gi].y0, zonings[gi].y1) for gi in groups])
     w_seg = segment_weights(centers, r_max, extents)
     iv_all = np.array([(groups.index(p.group), p.y0, p.y1, p.r_in, p.r_out, i)
                        for i, p in region_parts], dtype=float).reshape(-1, 6)
-    iv_snapped = np.array([[snaps[int(r[0])](r[3]), snaps[int(r[0])](r[4])] for r in iv_all])
-    iv_snapped = iv_snapped.reshape(-1, 2)
+    iv_snapped = np.zeros((len(iv_all), 2))
+    for k in range(len(groups)):
+        on = iv_all[:, 0] == k
+        iv_snapped[on] = _snap(reps[k], iv_all[on, 3:5])
+    ym = np.array([0.5 * (y0 + y1) for y0, y1 in zip(cuts, cuts[1:], strict=False)])
+    present, rc, ro, oil_id, seg_id = _group_columns(groups, profiles, zonings, registry,
+                                                     reps, ym)
+    w_oil = oil_weights_at(gearbox, ym.tolist())
     slabs = []
-    for y0, y1 in zip(cuts, cuts[1:], strict=False):
-        ym = 0.5 * (y0 + y1)
-        present = np.zeros(ng, dtype=bool)
-        rc, ro = np.zeros(ng), np.zeros(ng)
-        oil_id = np.full(ng, -1, dtype=np.int64)
-        seg_id = np.full(ng, -1, dtype=np.int64)
-        for k, gi in enumerate(groups):
-            zn = zonings[gi]
-            if zn.y0 < ym < zn.y1:
-                present[k] = True
-                pr = profiles[gi]
-                rc[k] = snaps[k](pr.inner_at(ym))
-                ro[k] = snaps[k](pr.outer_at(ym))
-                pos = zn.pos_at(ym)
-                oil_id[k] = registry.oil[(gi, pos)]
-                seg_id[k] = registry.seg[(gi, pos)]
-        sel = (iv_all[:, 1] < ym) & (iv_all[:, 2] > ym)
-        cbox, obox = sump.slab_boxes(ym) if sump is not None else (None, None)
+    for i, (y0, y1) in enumerate(zip(cuts, cuts[1:], strict=False)):
+        sel = (iv_all[:, 1] < ym[i]) & (iv_all[:, 2] > ym[i])
+        cbox, obox = sump.slab_boxes(float(ym[i])) if sump is not None else (None, None)
         slabs.append(Slab(
-            y0, y1, present, rc, ro, oil_id, seg_id, oil_weights(gearbox, ym), w_seg,
-            iv_all[sel, 0].astype(np.int64), iv_snapped[sel, 0], iv_snapped[sel, 1],
-            iv_all[sel, 5].astype(np.int64), cbox, obox))
+            y0, y1, present[i].copy(), rc[i].copy(), ro[i].copy(), oil_id[i].copy(),
+            seg_id[i].copy(), w_oil[i], w_seg, iv_all[sel, 0].astype(np.int64),
+            iv_snapped[sel, 0], iv_snapped[sel, 1], iv_all[sel, 5].astype(np.int64), cbox,
+            obox))
     return slabs, centers

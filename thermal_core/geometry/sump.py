@@ -27,7 +27,7 @@ from thermal_core.geometry.arrangement import classify, curves, pieces
 from thermal_core.geometry.errors import GeometryError
 from thermal_core.geometry.tolerance import tol
 
-__all__ = ["OilSump", "free_width", "union_length", "gear_immersion"]
+__all__ = ["OilSump", "free_width", "free_widths", "union_length", "gear_immersion"]
 
 
 def gear_immersion(level, tip_bottom, tip_diameter):
@@ -86,23 +86,88 @@ def free_width(z: np.ndarray, discs: np.ndarray, annuli: np.ndarray,
     box : tuple, optional
         The sump's cavity box ``(k, x0, x1, z0, z1)`` in this slab [m].
     """
-    dz = z[:, None] - discs[None, :, 1]
-    hw = np.sqrt(np.maximum(discs[None, :, 2] ** 2 - dz * dz, 0.0))
-    inside = np.abs(dz) < discs[None, :, 2]
-    a = np.where(inside, discs[None, :, 0] - hw, np.inf)
-    b = np.where(inside, discs[None, :, 0] + hw, -np.inf)
-    if box is not None:
-        _, x0, x1, z0, z1 = box
-        inb = ((z > z0) & (z < z1))[:, None]
-        a = np.hstack([a, np.where(inb, x0, np.inf)])
-        b = np.hstack([b, np.where(inb, x1, -np.inf)])
+    rect = None if box is None else np.asarray(box[1:], dtype=float)[None, :]
+    return _row_widths(z, discs[None], annuli[None], rect)
+
+
+def _row_widths(z, discs, annuli, rect) -> np.ndarray:
+    """Free width at heights ``z`` (N,) with the discs (M, G, 3), annuli (M, K, 5) and
+    cavity boxes ``(x0, x1, z0, z1)`` (M, 4) or None of every row (M = N, or 1 for all)."""
+    dz = z[:, None] - discs[:, :, 1]
+    hw = np.sqrt(np.maximum(discs[:, :, 2] ** 2 - dz * dz, 0.0))
+    inside = np.abs(dz) < discs[:, :, 2]
+    a = np.where(inside, discs[:, :, 0] - hw, np.inf)
+    b = np.where(inside, discs[:, :, 0] + hw, -np.inf)
+    if rect is not None:
+        inb = ((z > rect[:, 2]) & (z < rect[:, 3]))[:, None]
+        a = np.hstack([a, np.where(inb, rect[:, 0, None], np.inf)])
+        b = np.hstack([b, np.where(inb, rect[:, 1, None], -np.inf)])
     w = union_length(a, b)
-    if len(annuli):
-        dze = z[:, None] - annuli[None, :, 1]
-        chords = _chord(annuli[None, :, 3], dze) - _chord(annuli[None, :, 2], dze)
-        solid = annuli[None, :, 4] * chords
+    if annuli.shape[1]:
+        dze = z[:, None] - annuli[:, :, 1]
+        chords = _chord(annuli[:, :, 3], dze) - _chord(annuli[:, :, 2], dze)
+        solid = annuli[:, :, 4] * chords
         w = w - solid.sum(axis=1)
     return np.maximum(w, 0.0)
+
+
+def _slab_layout(slab, centers: np.ndarray, fills: dict) -> tuple | None:
+    """Discs (G, 3), annuli (K, 5) and cavity box rectangle (or None) of a slab's free
+    width (None without a present group)."""
+    pres = np.flatnonzero(slab.present)
+    if not len(pres):
+        return None
+    discs = np.column_stack([centers[pres], slab.rc[pres]])
+    keep = slab.present[slab.iv_group]
+    g = slab.iv_group[keep]
+    ann = np.column_stack([centers[g], slab.iv_lo[keep], slab.iv_hi[keep],
+                           [fills[int(i)] for i in slab.iv_id[keep]]]).reshape(-1, 5)
+    rect = None if slab.cbox is None else np.asarray(slab.cbox[1:], dtype=float)
+    return discs, ann, rect
+
+
+def _active(z: np.ndarray, discs: np.ndarray, rect) -> np.ndarray:
+    """Heights inside a disc or the box: elsewhere the free width is zero."""
+    on = (np.abs(z[:, None] - discs[None, :, 1]) < discs[None, :, 2]).any(axis=1)
+    if rect is not None:
+        on |= (z > rect[2]) & (z < rect[3])
+    return np.flatnonzero(on)
+
+
+def free_widths(z: np.ndarray, slabs: list, centers: np.ndarray,
+                fills: dict) -> dict[int, np.ndarray]:
+    """:func:`free_width` at heights ``z`` (N,) of every slab with a present group, by slab
+    index [m].
+
+    Slabs with the same discs, annuli and box share one evaluation, and only the heights
+    inside a disc or the box are evaluated (the width is zero elsewhere); layouts of one
+    shape (number of discs and annuli, box or not) are evaluated together, row by row as
+    :func:`free_width` evaluates one slab."""
+    layouts: dict[tuple, tuple] = {}
+    slab_layout: dict[int, tuple] = {}
+    for i, s in enumerate(slabs):
+        lay = _slab_layout(s, centers, fills)
+        if lay is None:
+            continue
+        key = tuple((a.shape, a.tobytes()) if a is not None else None for a in lay)
+        layouts.setdefault(key, lay)
+        slab_layout[i] = key
+    groups: dict[tuple, list[tuple]] = {}
+    for key, (discs, ann, rect) in layouts.items():
+        groups.setdefault((len(discs), len(ann), rect is None), []).append(key)
+    width = {}
+    for (_, _, no_box), keys in groups.items():
+        rows = [_active(z, layouts[k][0], layouts[k][2]) for k in keys]
+        rep = np.repeat(np.arange(len(keys)), [len(r) for r in rows])
+        discs = np.stack([layouts[k][0] for k in keys])[rep]
+        ann = np.stack([layouts[k][1] for k in keys])[rep]
+        rect = None if no_box else np.stack([layouts[k][2] for k in keys])[rep]
+        w = _row_widths(z[np.concatenate(rows)], discs, ann, rect)
+        bounds = np.cumsum([0] + [len(r) for r in rows])
+        for j, k in enumerate(keys):
+            width[k] = np.zeros(len(z))
+            width[k][rows[j]] = w[bounds[j]:bounds[j + 1]]
+    return {i: width[k] for i, k in slab_layout.items()}
 
 
 class OilSump:
@@ -141,16 +206,10 @@ class OilSump:
         self.z_bottom, self.z_top = float(zlo), float(zhi)
         z = np.linspace(zlo, zhi, tol.level_samples)
         dvdz = np.zeros_like(z)
-        for s in slabs:
-            pres = np.flatnonzero(s.present)
-            if not len(pres):
-                continue
-            discs = np.column_stack([self.centers[pres], s.rc[pres]])
-            keep = np.isin(s.iv_group, pres)
-            g = s.iv_group[keep]
-            ann = np.column_stack([self.centers[g], s.iv_lo[keep], s.iv_hi[keep],
-                                   [fills[int(i)] for i in s.iv_id[keep]]]).reshape(-1, 5)
-            dvdz += s.h * free_width(z, discs, ann, s.cbox)
+        widths = free_widths(z, slabs, self.centers, fills)
+        for i, s in enumerate(slabs):
+            if i in widths:
+                dvdz += s.h * widths[i]
         v = np.concatenate([[0.0], np.cumsum(0.5 * (dvdz[1:] + dvdz[:-1]) * np.diff(z))])
         if free_volume is None:
             free_volume = self.free_volume = float(v[-1])

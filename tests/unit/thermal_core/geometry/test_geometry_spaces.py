@@ -11,7 +11,7 @@ from thermal_core.config_loader import shipped_configs
 from thermal_core.gearbox import load_gearbox
 from thermal_core.geometry import build_geometry
 from thermal_core.geometry.arrangement import Slab
-from thermal_core.geometry.sump import OilSump, free_width, union_length
+from thermal_core.geometry.sump import OilSump, free_width, free_widths, union_length
 
 
 @pytest.fixture(scope="module", params=shipped_configs())
@@ -139,3 +139,34 @@ def test_sump_of_a_horizontal_cylinder_matches_the_circular_segment():
     for d in (0.01, 0.05, 0.1, 0.17):
         v = h * (R**2 * math.acos(1 - d / R) - (R - d) * math.sqrt(2 * R * d - d * d))
         assert sump.oil_level_z(v) == pytest.approx(d - R, abs=2e-4)
+
+
+def test_free_widths_of_many_slabs_equal_each_slab_alone():
+    """Shared layouts, heights outside every disc, a box and a slab without a group."""
+    rng = np.random.default_rng(3)
+    centers = np.array([[0.0, 0.0], [0.09, 0.02], [0.05, 0.11]])
+    fills = {30 + k: float(f) for k, f in enumerate(rng.uniform(0.2, 1.0, 6))}
+    slabs = []
+    for j in range(8):
+        present = np.array([True, j % 2 == 0, j % 3 != 1]) if j != 5 else np.zeros(3, bool)
+        rc = np.array([0.06, 0.05, 0.04]) + 0.002 * (j % 3)
+        k = j % 4
+        box = (0, -0.06, 0.06, -0.09, 0.0) if j in (2, 6) else None
+        slabs.append(Slab(0.0, 0.1 + j, present, rc, rc + 0.005, np.arange(10, 13),
+                          np.arange(20, 23), np.zeros(3), np.zeros(3),
+                          np.arange(k) % 3, np.full(k, 0.01), np.full(k, 0.02 + 0.001 * j),
+                          np.arange(30, 30 + k), box, box))
+    slabs.append(slabs[0])  # the same layout twice
+    z = np.linspace(-0.12, 0.2, 301)  # also heights above and below all discs
+    widths = free_widths(z, slabs, centers, fills)
+    assert sorted(widths) == [i for i in range(len(slabs)) if i != 5]
+    for i, w in widths.items():
+        s = slabs[i]
+        pres = np.flatnonzero(s.present)
+        keep = s.present[s.iv_group]
+        ann = np.column_stack([centers[s.iv_group[keep]], s.iv_lo[keep], s.iv_hi[keep],
+                               [fills[int(e)] for e in s.iv_id[keep]]]).reshape(-1, 5)
+        alone = free_width(z, np.column_stack([centers[pres], s.rc[pres]]), ann, s.cbox)
+        assert np.array_equal(w, alone), i
+    low = z < -0.07  # below every disc: only the box has free width
+    assert np.all(widths[0][low] == 0.0) and widths[2][low].max() > 0.1
