@@ -47,6 +47,7 @@ import numpy as np
 import pandas as pd
 
 from thermal_core.geometry.elements import TOOTH_SOLID_FRACTION, mesh_contact_area
+from thermal_core.geometry.rows import unique_rows
 from thermal_core.geometry.tolerance import tol
 
 __all__ = [
@@ -126,21 +127,18 @@ def _role(node) -> str:
     return node.part if node.kind in ("gear", "bearing") else node.kind
 
 
-def _orient_rows(raw: pd.DataFrame, registry) -> pd.DataFrame:
-    """Orientation of the housing face for housing-ambient rows ("" otherwise)."""
+def _orientation_codes(registry, a, b, orient_a, axial) -> np.ndarray:
+    """Orientation of the housing face for housing-ambient rows: index into ``("", *
+    ORIENTATIONS)`` (0: not such a row)."""
     kinds = np.array([n.kind for n in registry.nodes])
-    ka, kb = kinds[raw["a"].to_numpy()], kinds[raw["b"].to_numpy()]
-    o = raw["orient_a"].to_numpy().astype(int)
+    ka, kb = kinds[a], kinds[b]
+    o = orient_a.astype(int)
     flip = np.array([0, 2, 1])
     house_amb = (ka == "housing_segment") & (kb == "ambient")
     amb_house = (ka == "ambient") & (kb == "housing_segment")
     code = np.where(house_amb, o, np.where(amb_house, flip[o], -1))
-    axial = raw["mode"].to_numpy() == "axial"
     code = np.where(axial & (house_amb | amb_house), 0, code)
-    names = np.array(["", *ORIENTATIONS])
-    raw = raw.copy()
-    raw["orientation"] = names[code + 1]
-    return raw
+    return code + 1
 
 
 def build_contacts(gearbox, elements, registry, arrangement, centroids: dict[int, np.ndarray],
@@ -175,23 +173,51 @@ def build_contacts(gearbox, elements, registry, arrangement, centroids: dict[int
     return ContactTable(table, drop)
 
 
+def _raw_columns(arrangement) -> dict[str, np.ndarray]:
+    """Lateral then axial arrangement contacts as columns (``mode`` 0 lateral, 1 axial)."""
+    lat, ax = arrangement.lateral, arrangement.axial
+    out = {}
+    for c in ("a", "b", "sa", "sb"):
+        out[c] = np.concatenate([lat[c].to_numpy(), ax[c].to_numpy()]).astype(np.int64)
+    for c in ("area_m2", "zmin", "zmax", "xmin", "xmax"):
+        out[c] = np.concatenate([lat[c].to_numpy(), ax[c].to_numpy()]).astype(float)
+    out["orient_a"] = np.concatenate([lat["orient_a"].to_numpy(), np.zeros(len(ax))])
+    out["y0"] = np.concatenate([lat["y0"].to_numpy(), ax["y"].to_numpy()]).astype(float)
+    out["y1"] = np.concatenate([lat["y1"].to_numpy(), ax["y"].to_numpy()]).astype(float)
+    out["mode"] = np.concatenate([np.zeros(len(lat), dtype=np.int64),
+                                  np.ones(len(ax), dtype=np.int64)])
+    return out
+
+
 def _raw_pairs(arrangement, registry) -> pd.DataFrame:
     """Lateral and axial arrangement contacts, ordered a < b, summed per pair of regions,
-    space sides, orientation and mode (area summed, extents combined)."""
-    lat = arrangement.lateral.assign(mode="lateral")
-    ax = arrangement.axial.assign(mode="axial", orient_a=0)
-    ax = ax.assign(y0=ax["y"], y1=ax["y"])
-    raw = pd.concat([lat, ax.drop(columns="y")], ignore_index=True)
-    raw = raw[raw["area_m2"] > tol.area]
-    raw = _orient_rows(raw, registry)
-    swap = raw["a"].to_numpy() > raw["b"].to_numpy()
+    space sides, orientation and mode (area summed, extents combined), in the order of
+    each group's first row."""
+    c = _raw_columns(arrangement)
+    keep = c["area_m2"] > tol.area
+    c = {k: v[keep] for k, v in c.items()}
+    orient = _orientation_codes(registry, c["a"], c["b"], c["orient_a"], c["mode"] == 1)
+    swap = c["a"] > c["b"]
     for x, y in (("a", "b"), ("sa", "sb")):
-        xa, ya = raw[x].to_numpy().copy(), raw[y].to_numpy().copy()
-        raw[x], raw[y] = np.where(swap, ya, xa), np.where(swap, xa, ya)
-    g = raw.groupby(["a", "b", "sa", "sb", "orientation", "mode"], sort=False)
-    return g.agg(area_m2=("area_m2", "sum"), zmin=("zmin", "min"), zmax=("zmax", "max"),
-                 xmin=("xmin", "min"), xmax=("xmax", "max"), y0=("y0", "min"),
-                 y1=("y1", "max")).reset_index()
+        c[x], c[y] = np.where(swap, c[y], c[x]), np.where(swap, c[x], c[y])
+    _, inv = unique_rows(np.column_stack([c["a"], c["b"], c["sa"], c["sb"], orient,
+                                          c["mode"]]))
+    _, first, inv = np.unique(inv, return_index=True, return_inverse=True)
+    rank = np.empty(len(first), dtype=np.int64)
+    rank[np.argsort(first, kind="stable")] = np.arange(len(first))
+    code = rank[inv.ravel()]
+    head = np.sort(first)
+    out = {k: c[k][head] for k in ("a", "b", "sa", "sb")}
+    out["orientation"] = np.array(["", *ORIENTATIONS])[orient[head]]
+    out["mode"] = np.array(["lateral", "axial"])[c["mode"][head]]
+    # areas summed as pandas sums groups (compensated, in row order)
+    out["area_m2"] = pd.Series(c["area_m2"]).groupby(code).sum().to_numpy()
+    for k, fn in (("zmin", np.fmin), ("zmax", np.fmax), ("xmin", np.fmin),
+                  ("xmax", np.fmax), ("y0", np.fmin), ("y1", np.fmax)):
+        v = np.full(len(head), np.nan)
+        fn.at(v, code, c[k])
+        out[k] = v
+    return pd.DataFrame(out)
 
 
 def _add(rows: dict, registry, ia: int, ib: int, area: float, r, orientation: str = "") -> bool:
@@ -311,59 +337,66 @@ def _centre(node, registry, centroids):
     return np.array([p.axis[0], p.y_mid, p.axis[1]])
 
 
+def _distance(na, nb, pa, pb, registry, centroids, wall: float, gearbox) -> float:
+    """Conduction length of a pair of nodes (see the module docstring) [m]."""
+    roles = (_role(na), _role(nb))
+    if roles == ("flank", "flank"):
+        return 0.0
+    if roles == ("flank", "tooth"):
+        return math.pi * gearbox.element(na.body).normal_module / 8.0
+    if nb.kind == "ambient":
+        return math.nan
+    if pa is not None and pb is not None and pa.group == pb.group:
+        return math.hypot(pa.r_mean - pb.r_mean, pa.y_mid - pb.y_mid)
+    if pa is not None and nb.kind == "housing_segment":
+        return 0.5 * (pa.r_out - pa.r_in) + 0.5 * wall
+    ca = _centre(na, registry, centroids)
+    cb = _centre(nb, registry, centroids)
+    return float(np.linalg.norm(ca - cb))
+
+
+_DESCRIBED = ("body_a", "part_a", "kind_a", "role_a", "node_a", "body_b", "part_b", "kind_b",
+              "role_b", "node_b", "area_m2", "distance_m", "orientation",
+              "characteristic_length_m", "radius_m", "perimeter_m", "fin_length_m")
+
+
+def _ambient_lengths(t: pd.DataFrame, amb: np.ndarray, orient: np.ndarray) -> np.ndarray:
+    """Characteristic lengths of the housing faces towards ambient ``amb``: the face height
+    (vertical) or area/perimeter of the projected band (up, down) [m]."""
+    def col(c):
+        return t[c].to_numpy(dtype=float) if c in t else np.full(len(t), math.nan)
+
+    w, ly = col("xmax") - col("xmin"), col("y1") - col("y0")
+    band = np.full(len(t), math.nan)
+    pos = amb & (w + ly > 0)
+    band[pos] = w[pos] * ly[pos] / (2.0 * (w[pos] + ly[pos]))
+    return np.where(orient == "vertical", col("zmax") - col("zmin"), band)
+
+
 def _describe(t: pd.DataFrame, registry, centroids, wall: float, gearbox) -> pd.DataFrame:
-    rows = []
-    for r in t.itertuples(index=False):
-        na, nb = registry[int(r.a)], registry[int(r.b)]
+    cols: dict[str, list] = {c: [] for c in _DESCRIBED}
+    for a, b, area, orient in zip(t["a"].tolist(), t["b"].tolist(), t["area_m2"].tolist(),
+                                  t["orientation"].tolist(), strict=True):
+        na, nb = registry[int(a)], registry[int(b)]
         pa, pb = registry.parts.get(na.id), registry.parts.get(nb.id)
-        ra, rb = _role(na), _role(nb)
-        dist = math.nan
-        radius = math.nan
-        char = math.nan
-        perim = math.nan
-        fin = math.nan
-        if pa is not None:
-            radius = pa.r_out
-        if (ra, rb) == ("flank", "flank"):
-            dist = 0.0
-        elif (ra, rb) == ("flank", "tooth"):
-            dist = math.pi * gearbox.element(na.body).normal_module / 8.0
-        elif nb.kind == "ambient":
-            if na.kind == "shaft_segment":
-                char = 2.0 * pa.r_out
-                perim = 2.0 * math.pi * pa.r_out
-                fin = pa.length
-        elif pa is not None and pb is not None and pa.group == pb.group:
-            dist = math.hypot(pa.r_mean - pb.r_mean, pa.y_mid - pb.y_mid)
-        elif pa is not None and nb.kind == "housing_segment":
-            dist = 0.5 * (pa.r_out - pa.r_in) + 0.5 * wall
-        else:
-            ca = _centre(na, registry, centroids)
-            cb = _centre(nb, registry, centroids)
-            dist = float(np.linalg.norm(ca - cb))
-        rows.append({
-            "body_a": na.body, "part_a": na.part, "kind_a": na.kind, "role_a": ra,
-            "node_a": na.name, "body_b": nb.body, "part_b": nb.part, "kind_b": nb.kind,
-            "role_b": rb, "node_b": nb.name, "area_m2": float(r.area_m2), "distance_m": dist,
-            "orientation": r.orientation, "characteristic_length_m": char, "radius_m": radius,
-            "perimeter_m": perim, "fin_length_m": fin,
-            "_zmin": getattr(r, "zmin", math.nan), "_zmax": getattr(r, "zmax", math.nan),
-            "_xmin": getattr(r, "xmin", math.nan), "_xmax": getattr(r, "xmax", math.nan),
-            "_y0": getattr(r, "y0", math.nan), "_y1": getattr(r, "y1", math.nan),
-        })
-    out = pd.DataFrame(rows)
+        shaft_end = nb.kind == "ambient" and na.kind == "shaft_segment"
+        for side, n in (("a", na), ("b", nb)):
+            for key, v in (("body", n.body), ("part", n.part), ("kind", n.kind),
+                           ("role", _role(n)), ("node", n.name)):
+                cols[f"{key}_{side}"].append(v)
+        cols["area_m2"].append(float(area))
+        cols["distance_m"].append(_distance(na, nb, pa, pb, registry, centroids, wall, gearbox))
+        cols["orientation"].append(orient)
+        cols["characteristic_length_m"].append(2.0 * pa.r_out if shaft_end else math.nan)
+        cols["radius_m"].append(pa.r_out if pa is not None else math.nan)
+        cols["perimeter_m"].append(2.0 * math.pi * pa.r_out if shaft_end else math.nan)
+        cols["fin_length_m"].append(pa.length if shaft_end else math.nan)
+    out = pd.DataFrame(cols)
     # characteristic lengths of housing faces towards ambient, per segment and orientation
-    amb = (out["kind_a"] == "housing_segment") & (out["kind_b"] == "ambient")
-    for idx in np.flatnonzero(amb.to_numpy()):
-        r = out.iloc[idx]
-        if r["orientation"] == "vertical":
-            char = r["_zmax"] - r["_zmin"]
-        else:
-            w = r["_xmax"] - r["_xmin"]
-            ly = r["_y1"] - r["_y0"]
-            char = w * ly / (2.0 * (w + ly)) if w + ly > 0 else math.nan
-        out.iat[idx, out.columns.get_loc("characteristic_length_m")] = char
-    out = out.drop(columns=[c for c in out.columns if c.startswith("_")])
+    amb = ((out["kind_a"] == "housing_segment") & (out["kind_b"] == "ambient")).to_numpy()
+    char = _ambient_lengths(t, amb, out["orientation"].to_numpy())
+    if amb.any():
+        out.loc[amb, "characteristic_length_m"] = char[amb]
     order = {p: i for i, p in enumerate(ALLOWED_PAIRS)}
     out["_o"] = [order[(a, b)] for a, b in zip(out["role_a"], out["role_b"], strict=True)]
     out = out.sort_values(["_o", "node_a", "node_b", "orientation"], kind="stable")
@@ -377,7 +410,9 @@ def contacts_by_node(table: pd.DataFrame) -> dict[str, list[dict]]:
     ``other_body`` (the node on the other side).
     """
     out: dict[str, list[dict]] = {}
-    for r in table.to_dict("records"):
+    cols = list(table.columns)
+    for vals in zip(*(table[c].tolist() for c in cols), strict=True):
+        r = dict(zip(cols, vals, strict=True))
         for me, you in (("a", "b"), ("b", "a")):
             d = dict(r, other=r[f"node_{you}"], other_kind=r[f"kind_{you}"],
                      other_role=r[f"role_{you}"], other_body=r[f"body_{you}"])

@@ -116,3 +116,43 @@ def test_rolling_element_estimate_of_a_6206():
     assert r["n"] == 9
     assert r["d_w"] == pytest.approx(9.6e-3)
     assert r["surface"] == pytest.approx(9 * math.pi * 9.6e-3**2)
+
+
+def _raw_pairs_by_groupby(arrangement, registry):
+    """The raw pairs as one pandas groupby of the concatenated contact pieces."""
+    import pandas as pd
+
+    from thermal_core.geometry.contacts import ORIENTATIONS
+    from thermal_core.geometry.tolerance import tol
+
+    lat = arrangement.lateral.assign(mode="lateral")
+    ax = arrangement.axial.assign(mode="axial", orient_a=0)
+    ax = ax.assign(y0=ax["y"], y1=ax["y"])
+    raw = pd.concat([lat, ax.drop(columns="y")], ignore_index=True)
+    raw = raw[raw["area_m2"] > tol.area].copy()
+    kinds = np.array([n.kind for n in registry.nodes])
+    ka, kb = kinds[raw["a"].to_numpy()], kinds[raw["b"].to_numpy()]
+    o = raw["orient_a"].to_numpy().astype(int)
+    ha = (ka == "housing_segment") & (kb == "ambient")
+    ah = (ka == "ambient") & (kb == "housing_segment")
+    code = np.where(ha, o, np.where(ah, np.array([0, 2, 1])[o], -1))
+    code = np.where((raw["mode"].to_numpy() == "axial") & (ha | ah), 0, code)
+    raw["orientation"] = np.array(["", *ORIENTATIONS])[code + 1]
+    swap = raw["a"].to_numpy() > raw["b"].to_numpy()
+    for x, y in (("a", "b"), ("sa", "sb")):
+        xa, ya = raw[x].to_numpy().copy(), raw[y].to_numpy().copy()
+        raw[x], raw[y] = np.where(swap, ya, xa), np.where(swap, xa, ya)
+    g = raw.groupby(["a", "b", "sa", "sb", "orientation", "mode"], sort=False)
+    return g.agg(area_m2=("area_m2", "sum"), zmin=("zmin", "min"), zmax=("zmax", "max"),
+                 xmin=("xmin", "min"), xmax=("xmax", "max"), y0=("y0", "min"),
+                 y1=("y1", "max")).reset_index()
+
+
+def test_raw_pairs_equal_one_groupby_of_the_pieces(geo):
+    from thermal_core.geometry.contacts import _raw_pairs
+
+    mine = _raw_pairs(geo.arrangement, geo.registry)
+    ref = _raw_pairs_by_groupby(geo.arrangement, geo.registry)
+    assert list(mine.columns) == list(ref.columns)
+    for c in ref.columns:
+        assert mine[c].tolist() == ref[c].tolist(), c  # bitwise, in the same order
