@@ -52,7 +52,7 @@ from thermal_core.geometry.oil_spaces import (
 from thermal_core.geometry.regions import build_registry, build_slabs
 from thermal_core.geometry.segments import HousingSegment, build_segments, segment_grid
 from thermal_core.geometry.sump import OilSump
-from thermal_core.geometry.sump_box import SumpBox, build_sump_box
+from thermal_core.geometry.sump_box import SumpBox, sump_box_and_slabs
 from thermal_core.geometry.tolerance import Tolerance, tol
 from thermal_core.geometry.zoning import GroupZoning, zoning
 
@@ -140,10 +140,10 @@ class GearboxGeometry:
         self.registry = build_registry(self.elements, self.zonings)
         reg = self.registry
         fills = {i: p.fill for i, p in reg.parts.items()}
-        self.sump_box = build_sump_box(gearbox, self.elements, self.profiles, self.zonings,
-                                       reg, fills)
-        self.slabs, self.centers = build_slabs(gearbox, self.elements, self.profiles,
-                                               self.zonings, reg, self.sump_box)
+        self.sump_box, built = sump_box_and_slabs(gearbox, self.elements, self.profiles,
+                                                  self.zonings, reg, fills)
+        self.slabs, self.centers = built or build_slabs(
+            gearbox, self.elements, self.profiles, self.zonings, reg, self.sump_box)
         arr = analyse(self.slabs, self.centers)
         self.arrangement = arr
         kinds = {n.id: n.kind for n in reg.nodes}

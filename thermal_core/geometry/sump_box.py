@@ -47,14 +47,15 @@ Floor rules
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from thermal_core.geometry.errors import GeometryError
 from thermal_core.geometry.tolerance import tol
 
-__all__ = ["SumpBox", "build_sump_box", "target_dip", "lowest_wheel"]
+__all__ = ["SumpBox", "build_sump_box", "sump_box_and_slabs", "rebox_slabs", "target_dip",
+           "lowest_wheel"]
 
 
 @dataclass(frozen=True)
@@ -191,6 +192,17 @@ def _box(gearbox, profile, k, plan, depth, rule, wheel, dip=None) -> SumpBox:
                    gearbox.config.housing.wall_thickness, depth, rule, wheel, dip)
 
 
+def rebox_slabs(slabs: list, box: SumpBox) -> list:
+    """The slabs of a box with the same axial extent as that of ``slabs`` but another floor:
+    the same slabs with the cavity and wall boxes of ``box`` (the cuts of a box depend on
+    its axial extent and wall only)."""
+    out = []
+    for s in slabs:
+        cbox, obox = box.slab_boxes(0.5 * (s.y0 + s.y1))
+        out.append(replace(s, cbox=cbox, obox=obox))
+    return out
+
+
 def build_sump_box(gearbox, elements, profiles, zonings, registry, fills) -> SumpBox | None:
     """The :class:`SumpBox` of a gearbox (None without ``[housing.sump]``).
 
@@ -199,9 +211,17 @@ def build_sump_box(gearbox, elements, profiles, zonings, registry, fills) -> Sum
     fills : dict
         Solid fraction of every element region id (for the auto rule's free volume).
     """
+    return sump_box_and_slabs(gearbox, elements, profiles, zonings, registry, fills)[0]
+
+
+def sump_box_and_slabs(gearbox, elements, profiles, zonings, registry, fills):
+    """``(box, slabs)``: :func:`build_sump_box` and, where the auto rule has built the
+    slabs of the box with its floor at the cavity bottom, the slabs of the final box
+    ``(slabs, centers)`` as :func:`~thermal_core.geometry.regions.build_slabs` returns
+    them (:func:`rebox_slabs`); else None."""
     cfg = gearbox.config.housing.sump
     if cfg is None:
-        return None
+        return None, None
     groups = list(gearbox.groups)
     k = int(np.argmin([profiles[g.index].axis[1] - profiles[g.index].r_max for g in groups]))
     group = groups[k]
@@ -209,7 +229,7 @@ def build_sump_box(gearbox, elements, profiles, zonings, registry, fills) -> Sum
     plan = _plan(cfg, gearbox, prof, zonings[group.index])
     wheel = lowest_wheel(gearbox, elements, group)
     if cfg.rule == "depth":
-        return _box(gearbox, prof, k, plan, cfg.depth, "depth", wheel)
+        return _box(gearbox, prof, k, plan, cfg.depth, "depth", wheel), None
     from thermal_core.geometry.regions import build_slabs
     from thermal_core.geometry.sump import OilSump
 
@@ -221,4 +241,5 @@ def build_sump_box(gearbox, elements, profiles, zonings, registry, fills) -> Sum
     z_star = body.axis[1] - body.info["r_a"] + dip
     depth = max(0.0, (gearbox.config.oil_volume - table.free_volume_below(z_star))
                 / zero.plan_area)
-    return _box(gearbox, prof, k, plan, depth, "auto", wheel, dip)
+    box = _box(gearbox, prof, k, plan, depth, "auto", wheel, dip)
+    return box, (rebox_slabs(slabs, box), centers)

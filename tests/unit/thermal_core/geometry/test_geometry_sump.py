@@ -166,3 +166,29 @@ def test_housing_json_is_written(tmp_path):
         assert k in doc
     assert set(doc["immersion_mm"]) == {"G1", "G2", "G3", "G4"}
     assert 5.0 < doc["immersion_mm"]["G4"] < 20.0
+
+
+def test_reboxed_slabs_equal_slabs_built_for_the_box(shipped):
+    """The auto rule's slabs (floor at the cavity bottom) given the final box are the slabs
+    that build_slabs makes for the final box."""
+    from dataclasses import replace
+
+    import numpy as np
+
+    from thermal_core.geometry.regions import build_slabs
+    from thermal_core.geometry.sump_box import rebox_slabs
+
+    g = shipped
+    box = g.sump_box
+    assert box is not None and box.depth > 0.0
+    zero = replace(box, z_floor=box.z_floor + box.depth, depth=0.0)  # another floor
+    args = (g.gearbox, g.elements, g.profiles, g.zonings, g.registry)
+    built, _ = build_slabs(*args, box)
+    reboxed = rebox_slabs(build_slabs(*args, zero)[0], box)
+    assert len(built) == len(reboxed)
+    assert any(s.cbox is not None for s in built)
+    for a, b in zip(built, reboxed, strict=True):
+        assert (a.y0, a.y1, a.cbox, a.obox) == (b.y0, b.y1, b.cbox, b.obox)
+        for f in ("present", "rc", "ro", "oil_id", "seg_id", "w_oil", "w_seg", "iv_group",
+                  "iv_lo", "iv_hi", "iv_id"):
+            assert np.array_equal(getattr(a, f), getattr(b, f)), f
