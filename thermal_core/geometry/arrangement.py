@@ -371,35 +371,55 @@ def _curve_sets(slabs: list[Slab], centers) -> tuple[list, np.ndarray]:
     return sets, np.array(job_set, dtype=np.int64)
 
 
+def _classify_requests(stack: SlabStack, pc: dict, req_set, req_slab):
+    """Regions at the probes of the pieces of curve set ``req_set[r]`` in slab
+    ``req_slab[r]`` for every request ``r``, each distinct (set, slab) classified once.
+
+    Returns the pieces of the requests in order, their request index and ``(prim,
+    space, elem)`` at their minus and at their plus probes."""
+    width = stack.none + 1
+    upair, inv = np.unique(req_set * width + req_slab, return_inverse=True)
+    uset = upair // width
+    jp_u, owner = _job_pieces(pc["set"], uset)
+    pm, pp = _probes(pc, jp_u)
+    si = (upair % width)[owner]
+    prim, space, elem = stack.classify(np.concatenate([si, si]), np.concatenate([pm, pp]))
+    count = np.bincount(pc["set"], minlength=len(uset) and int(uset.max()) + 1)
+    set_start = np.concatenate([[0], np.cumsum(count)])
+    u_start = np.concatenate([[0], np.cumsum(count[uset])])
+    jp, req = _job_pieces(pc["set"], req_set)
+    at = u_start[inv.ravel()[req]] + (jp - set_start[req_set[req]])
+    nu = len(jp_u)
+    return jp, req, (prim[at], space[at], elem[at]), (prim[nu + at], space[nu + at],
+                                                      elem[nu + at])
+
+
 def analyse(slabs: list[Slab], centers: np.ndarray) -> Arrangement:
     """Volumes, moments, contacts of all regions of a list of contiguous slabs.
 
     All slabs and slab planes are handled at once: the pieces of every distinct curve
-    set (:func:`~thermal_core.geometry.cutting.cut_pieces`), one classification of all
-    probe points (:class:`~thermal_core.geometry.slab_stack.SlabStack`) and one table of
-    region codes per kind, keyed by the slab or plane index."""
+    set (:func:`~thermal_core.geometry.cutting.cut_pieces`), one classification of the
+    probe points of every distinct (curve set, slab) pair
+    (:class:`~thermal_core.geometry.slab_stack.SlabStack`) and one table of region codes
+    per kind, keyed by the slab or plane index."""
     centers = np.asarray(centers, dtype=float)
     origin = centers.mean(axis=0)
     res = Arrangement(origin=origin)
     ns = len(slabs)
     sets, job_set = _curve_sets(slabs, centers)
     pc = cut_pieces(centers, sets, origin)
-    jp_s, job_s = _job_pieces(pc["set"], job_set[:ns])
-    jp_a, job_a = _job_pieces(pc["set"], job_set[ns:])
     stack = SlabStack(slabs, centers)
-    lo = np.where(job_a > 0, job_a - 1, stack.none)
-    hi = np.where(job_a < ns, job_a, stack.none)
-    (sm, sp), (am, ap) = _probes(pc, jp_s), _probes(pc, jp_a)
-    pts = np.concatenate([sm, sp, am, am, ap, ap])
-    si = np.concatenate([job_s, job_s, lo, hi, lo, hi])
-    prim, space, elem = stack.classify(si, pts)
-    n_s, n_a = len(jp_s), len(jp_a)
-    cut = np.cumsum([0, n_s, n_s, n_a, n_a, n_a, n_a])
-    part = [slice(cut[i], cut[i + 1]) for i in range(6)]
-    lat = _slabs(res, slabs, pc, jp_s, job_s, [(prim[p], space[p], elem[p]) for p in part[:2]])
-    ax = _planes(slabs, pc, jp_a, job_a, [
-        (prim[part[k]], space[part[k]], prim[part[k + 1]], space[part[k + 1]])
-        for k in (2, 4)])
+    planes = np.arange(ns + 1)
+    below = np.where(planes > 0, planes - 1, stack.none)
+    above = np.where(planes < ns, planes, stack.none)
+    jp, req, m, p = _classify_requests(
+        stack, pc, np.concatenate([job_set[:ns], job_set[ns:], job_set[ns:]]),
+        np.concatenate([np.arange(ns), below, above]))
+    first = np.searchsorted(req, [ns, 2 * ns + 1])  # slabs | planes below | planes above
+    s, lo, hi = np.split(np.arange(len(req)), first)
+    lat = _slabs(res, slabs, pc, jp[s], req[s], [tuple(a[s] for a in m), tuple(a[s] for a in p)])
+    ax = _planes(slabs, pc, jp[lo], req[lo] - ns, [
+        (side[0][lo], side[1][lo], side[0][hi], side[1][hi]) for side in (m, p)])
     res.lateral = _frame(lat)
     res.axial = _frame(ax)
     return res

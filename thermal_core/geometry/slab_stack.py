@@ -31,7 +31,12 @@ def _boxes(slabs: list, attr: str) -> tuple[np.ndarray, np.ndarray]:
 
 
 class SlabStack:
-    """The slabs ``slabs`` (index ``0 .. S - 1``; ``S`` is no slab) over axes ``centers``."""
+    """The slabs ``slabs`` (index ``0 .. S - 1``; ``S`` is no slab) over axes ``centers``.
+
+    The per-group arrays are stored as ``(G, S + 1)`` and the points are classified in
+    ``(G, N)`` arrays (long inner loops over the points); the element intervals as
+    ``(K, S + 1)``.
+    """
 
     def __init__(self, slabs: list, centers: np.ndarray):
         g = len(centers)
@@ -40,61 +45,88 @@ class SlabStack:
 
         def stack(attr, fill, dtype):
             rows = [getattr(s, attr) for s in slabs] + [np.full(g, fill, dtype=dtype)]
-            return np.array(rows, dtype=dtype).reshape(-1, g)
+            return np.ascontiguousarray(np.array(rows, dtype=dtype).reshape(-1, g).T)
 
         self.present = stack("present", False, bool)
         self.rc, self.ro = stack("rc", 0.0, float), stack("ro", 0.0, float)
         self.oil_id, self.seg_id = stack("oil_id", -1, np.int64), stack("seg_id", -1, np.int64)
         self.w_oil, self.w_seg = stack("w_oil", 0.0, float), stack("w_seg", 0.0, float)
         nk = max([len(s.iv_id) for s in slabs], default=0)
-        self.iv_group = np.zeros((len(slabs) + 1, nk), dtype=np.int64)
-        self.iv_lo = np.full((len(slabs) + 1, nk), np.inf)
-        self.iv_hi = np.full((len(slabs) + 1, nk), -np.inf)
-        self.iv_id = np.full((len(slabs) + 1, nk), -1, dtype=np.int64)
+        self.iv_group = np.zeros((nk, len(slabs) + 1), dtype=np.int64)
+        self.iv_lo = np.full((nk, len(slabs) + 1), np.inf)
+        self.iv_hi = np.full((nk, len(slabs) + 1), -np.inf)
+        self.iv_id = np.full((nk, len(slabs) + 1), -1, dtype=np.int64)
         for i, s in enumerate(slabs):
             m = len(s.iv_id)
-            self.iv_group[i, :m], self.iv_id[i, :m] = s.iv_group, s.iv_id
-            self.iv_lo[i, :m], self.iv_hi[i, :m] = s.iv_lo, s.iv_hi
+            self.iv_group[:m, i], self.iv_id[:m, i] = s.iv_group, s.iv_id
+            self.iv_lo[:m, i], self.iv_hi[:m, i] = s.iv_lo, s.iv_hi
+        self.iv_count = np.array([len(s.iv_id) for s in slabs] + [0], dtype=np.int64)
         self.cbox_k, self.cbox = _boxes(slabs, "cbox")
         self.obox_k, self.obox = _boxes(slabs, "obox")
 
-    def _force_box(self, mask, k, rect, pts):
-        """Points inside a sump box belong to its group ``k`` only."""
-        inb = ((pts[:, 0] > rect[:, 0]) & (pts[:, 0] < rect[:, 1])
-               & (pts[:, 1] > rect[:, 2]) & (pts[:, 1] < rect[:, 3]))
-        own = np.arange(mask.shape[1])[None, :] == k[:, None]
-        return np.where(inb[:, None], own, mask)
+    @staticmethod
+    def _force_box(mask, k_all, rect_all, si, pts):
+        """Points inside a sump box belong to its group ``k`` only (``mask`` (G, N), in
+        place)."""
+        idx = np.flatnonzero(np.take(k_all, si) >= 0)
+        if len(idx) == 0:
+            return mask
+        rect, p = rect_all[si[idx]], pts[idx]
+        inb = ((p[:, 0] > rect[:, 0]) & (p[:, 0] < rect[:, 1])
+               & (p[:, 1] > rect[:, 2]) & (p[:, 1] < rect[:, 3]))
+        idx = idx[inb]
+        mask[:, idx] = np.arange(mask.shape[0])[:, None] == k_all[si[idx]][None, :]
+        return mask
 
     def _elements(self, si, d):
-        """Element part of every group's axis at the points (-1 if none): a later
-        interval of the slab overwrites an earlier one, as in the slab's own loop."""
-        n, g = d.shape
-        elem = np.full((n, g), -1, dtype=np.int64)
+        """Element part of every group's axis at the points, ``(G, N)`` (-1 if none): a
+        later interval of the slab overwrites an earlier one, as in the slab's own loop."""
+        g, n = d.shape
+        elem = np.full((g, n), -1, dtype=np.int64)
+        flat, dflat = elem.reshape(-1), d.reshape(-1)
         rows = np.arange(n)
-        for k in range(self.iv_id.shape[1]):
-            grp = self.iv_group[si, k]
-            dk = d[rows, grp]
-            hit = (dk >= self.iv_lo[si, k]) & (dk < self.iv_hi[si, k])
-            elem[rows[hit], grp[hit]] = self.iv_id[si, k][hit]
+        count = np.take(self.iv_count, si)
+        for k in range(self.iv_id.shape[0]):
+            rows = rows[np.take(count, rows) > k]  # points whose slab has interval k
+            sk = np.take(si, rows)
+            at = np.take(self.iv_group[k], sk) * n + rows
+            dk = np.take(dflat, at)
+            hit = (dk >= np.take(self.iv_lo[k], sk)) & (dk < np.take(self.iv_hi[k], sk))
+            flat[at[hit]] = np.take(self.iv_id[k], sk[hit])
         return elem
+
+    @staticmethod
+    def _argmin(v):
+        """``np.argmin(v, axis=0)`` of a ``(G, N)`` array without NaN (first minimum)."""
+        best, low = np.zeros(v.shape[1], dtype=np.int64), v[0]
+        for gi in range(1, len(v)):
+            better = v[gi] < low
+            best = np.where(better, gi, best)
+            low = np.where(better, v[gi], low)
+        return best
 
     def classify(self, si: np.ndarray, pts: np.ndarray):
         """Regions at points ``pts`` (N, 2) [m] of slabs ``si`` (N,): ``(prim, space,
         elem)`` as :func:`~thermal_core.geometry.arrangement.classify` returns them."""
         c = self.centers
-        dx = pts[:, 0, None] - c[None, :, 0]
-        dz = pts[:, 1, None] - c[None, :, 1]
+        n = len(si)
+        dx = pts[:, 0][None, :] - c[:, 0, None]
+        dz = pts[:, 1][None, :] - c[:, 1, None]
         d2 = dx * dx + dz * dz
         d = np.sqrt(d2)
-        pres = self.present[si]
-        in_c = self._force_box(pres & (d < self.rc[si]), self.cbox_k[si], self.cbox[si], pts)
-        in_o = self._force_box(pres & (d < self.ro[si]), self.obox_k[si], self.obox[si], pts)
-        go = np.argmin(np.where(in_c, d2 - self.w_oil[si], np.inf), axis=1)
-        gs = np.argmin(np.where(in_o, d2 - self.w_seg[si], np.inf), axis=1)
-        space = np.where(in_c.any(axis=1), self.oil_id[si, go],
-                         np.where(in_o.any(axis=1), self.seg_id[si, gs], _AMBIENT))
+        pres = np.take(self.present, si, axis=1)
+        in_c = self._force_box(pres & (d < np.take(self.rc, si, axis=1)), self.cbox_k,
+                               self.cbox, si, pts)
+        in_o = self._force_box(pres & (d < np.take(self.ro, si, axis=1)), self.obox_k,
+                               self.obox, si, pts)
+        go = self._argmin(np.where(in_c, d2 - np.take(self.w_oil, si, axis=1), np.inf))
+        gs = self._argmin(np.where(in_o, d2 - np.take(self.w_seg, si, axis=1), np.inf))
+        ns = self.none + 1
+        oil = np.take(self.oil_id.reshape(-1), go * ns + si)
+        seg = np.take(self.seg_id.reshape(-1), gs * ns + si)
+        space = np.where(in_c.any(axis=0), oil, np.where(in_o.any(axis=0), seg, _AMBIENT))
         elem = self._elements(si, d)
         prim = space.copy()
         for gi in range(len(c) - 1, -1, -1):
-            prim = np.where(elem[:, gi] >= 0, elem[:, gi], prim)
-        return prim, space, elem
+            prim = np.where(elem[gi] >= 0, elem[gi], prim)
+        return prim, space, np.ascontiguousarray(elem.T).reshape(n, len(c))
