@@ -27,7 +27,8 @@ from thermal_core.geometry.arrangement import classify, curves, pieces
 from thermal_core.geometry.errors import GeometryError
 from thermal_core.geometry.tolerance import tol
 
-__all__ = ["OilSump", "free_width", "free_widths", "union_length", "gear_immersion"]
+__all__ = ["OilSump", "free_width", "free_widths", "free_volume_below", "union_length",
+           "gear_immersion"]
 
 
 def gear_immersion(level, tip_bottom, tip_diameter):
@@ -170,6 +171,38 @@ def free_widths(z: np.ndarray, slabs: list, centers: np.ndarray,
     return {i: width[k] for i, k in slab_layout.items()}
 
 
+def _level_grid(slabs, centers: np.ndarray) -> tuple[float, float, np.ndarray]:
+    """Lowest and highest point of the cavity and the heights of the level table [m]."""
+    zlo, zhi = np.inf, -np.inf
+    for s in slabs:
+        for gi in np.flatnonzero(s.present):
+            zlo = min(zlo, centers[gi, 1] - s.rc[gi])
+            zhi = max(zhi, centers[gi, 1] + s.rc[gi])
+        if s.cbox is not None:
+            zlo = min(zlo, s.cbox[3])
+    return float(zlo), float(zhi), np.linspace(zlo, zhi, tol.level_samples)
+
+
+def _volume_table(z: np.ndarray, slabs, centers: np.ndarray, fills: dict) -> np.ndarray:
+    """Free volume below each height of ``z`` (trapezoidal rule, not scaled) [m3]."""
+    dvdz = np.zeros_like(z)
+    widths = free_widths(z, slabs, centers, fills)
+    for i, s in enumerate(slabs):
+        if i in widths:
+            dvdz += s.h * widths[i]
+    return np.concatenate([[0.0], np.cumsum(0.5 * (dvdz[1:] + dvdz[:-1]) * np.diff(z))])
+
+
+def free_volume_below(slabs, centers, fills: dict, z: float) -> float:
+    """``OilSump(slabs, centers, fills, None, set()).free_volume_below(z)`` [m3]: the level
+    table is evaluated only up to the second height above ``z`` (each entry depends on the
+    heights below it only)."""
+    centers = np.asarray(centers, dtype=float)
+    grid = _level_grid(slabs, centers)[2]
+    n = min(int(np.searchsorted(grid, z, side="right")) + 2, len(grid))
+    return float(np.interp(z, grid[:n], _volume_table(grid[:n], slabs, centers, fills)))
+
+
 class OilSump:
     """Oil level and oil per space at rest for the slabs of a gearbox.
 
@@ -196,21 +229,8 @@ class OilSump:
         self.centers = np.asarray(centers, dtype=float)
         self.fills = fills
         self.free_volume = free_volume
-        zlo, zhi = np.inf, -np.inf
-        for s in slabs:
-            for gi in np.flatnonzero(s.present):
-                zlo = min(zlo, self.centers[gi, 1] - s.rc[gi])
-                zhi = max(zhi, self.centers[gi, 1] + s.rc[gi])
-            if s.cbox is not None:
-                zlo = min(zlo, s.cbox[3])
-        self.z_bottom, self.z_top = float(zlo), float(zhi)
-        z = np.linspace(zlo, zhi, tol.level_samples)
-        dvdz = np.zeros_like(z)
-        widths = free_widths(z, slabs, self.centers, fills)
-        for i, s in enumerate(slabs):
-            if i in widths:
-                dvdz += s.h * widths[i]
-        v = np.concatenate([[0.0], np.cumsum(0.5 * (dvdz[1:] + dvdz[:-1]) * np.diff(z))])
+        self.z_bottom, self.z_top, z = _level_grid(slabs, self.centers)
+        v = _volume_table(z, slabs, self.centers, fills)
         if free_volume is None:
             free_volume = self.free_volume = float(v[-1])
         elif v[-1] > 0.0:

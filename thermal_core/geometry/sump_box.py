@@ -231,15 +231,14 @@ def sump_box_and_slabs(gearbox, elements, profiles, zonings, registry, fills):
     if cfg.rule == "depth":
         return _box(gearbox, prof, k, plan, cfg.depth, "depth", wheel), None
     from thermal_core.geometry.regions import build_slabs
-    from thermal_core.geometry.sump import OilSump
+    from thermal_core.geometry.sump import free_volume_below
 
     body = elements[wheel]
     dip = target_dip(body, cfg.dip_tooth_depths)
     zero = _box(gearbox, prof, k, plan, 0.0, "auto", wheel, dip)
     slabs, centers = build_slabs(gearbox, elements, profiles, zonings, registry, zero)
-    table = OilSump(slabs, centers, fills, None, set())
     z_star = body.axis[1] - body.info["r_a"] + dip
-    depth = max(0.0, (gearbox.config.oil_volume - table.free_volume_below(z_star))
-                / zero.plan_area)
+    depth = max(0.0, (gearbox.config.oil_volume
+                      - free_volume_below(slabs, centers, fills, z_star)) / zero.plan_area)
     box = _box(gearbox, prof, k, plan, depth, "auto", wheel, dip)
     return box, (rebox_slabs(slabs, box), centers)

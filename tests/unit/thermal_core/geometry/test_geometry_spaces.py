@@ -170,3 +170,16 @@ def test_free_widths_of_many_slabs_equal_each_slab_alone():
         assert np.array_equal(w, alone), i
     low = z < -0.07  # below every disc: only the box has free width
     assert np.all(widths[0][low] == 0.0) and widths[2][low].max() > 0.1
+
+
+def test_free_volume_below_equals_the_full_table(geo):
+    from thermal_core.geometry.sump import free_volume_below
+
+    fills = {i: p.fill for i, p in geo.registry.parts.items()}
+    table = OilSump(geo.slabs, geo.centers, fills, None, set())
+    zs = np.concatenate([[table.z_bottom - 0.01, table.z_bottom, table.z_top, table.z_top + 1],
+                         table.z_table[[1, 17, 600]], np.linspace(table.z_bottom, table.z_top, 7)
+                         + 1e-5])
+    for z in zs:
+        assert free_volume_below(geo.slabs, geo.centers, fills, z) == \
+            table.free_volume_below(z), z
