@@ -140,14 +140,18 @@ def apply_feature_areas(contacts, features: dict):
     tab = contacts.copy()
     amb = (tab["kind_a"] == "housing_segment") & (tab["kind_b"] == "ambient")
     area = tab["area_m2"].to_numpy(dtype=float).copy()
+    node_a, orientation = tab["node_a"].to_numpy(), tab["orientation"].to_numpy()
+    by_segment: dict[str, list[int]] = {}
+    for i in np.flatnonzero(amb.to_numpy()):
+        by_segment.setdefault(node_a[i], []).append(int(i))
     for seg, d in features.items():
-        rows = np.flatnonzero(amb.to_numpy() & (tab["node_a"] == seg).to_numpy())
+        rows = np.array(by_segment.get(seg, []), dtype=np.int64)
         if not len(rows):
             continue
         for orient, a in d["areas"].items():
             if a == 0.0:
                 continue
-            hit = rows[(tab["orientation"].to_numpy()[rows] == orient)]
+            hit = rows[orientation[rows] == orient]
             i = hit[0] if len(hit) else rows[np.argmax(area[rows])]
             area[i] += a
     tab["area_m2"] = area
