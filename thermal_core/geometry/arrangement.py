@@ -210,22 +210,13 @@ def _frame(cols: dict[str, np.ndarray]) -> pd.DataFrame:
     return pd.DataFrame(cols)
 
 
-def _job_pieces(pset: np.ndarray, job_set: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Piece indices of every job (the pieces of its curve set) and their job index."""
-    start = np.searchsorted(pset, np.arange(job_set.max(initial=-1) + 2))
-    cnt = (start[1:] - start[:-1])[job_set]
-    job = np.repeat(np.arange(len(job_set)), cnt)
-    off = np.repeat(start[job_set] - (np.cumsum(cnt) - cnt), cnt)
-    return off + np.arange(len(job)), job
-
-
-def _codes(table_m: np.ndarray, table_p: np.ndarray):
+def region_codes(table_m: np.ndarray, table_p: np.ndarray):
     """Unique rows of both sides' tables and the row index of each piece's two sides."""
     uniq, inv = unique_rows(np.vstack([table_m, table_p]))
     return uniq, inv[:len(table_m)], inv[len(table_m):]
 
 
-def _region_sums(code_m, code_p, ncode: int, values):
+def region_sums(code_m, code_p, ncode: int, values):
     """Green sums per region code: + for the minus side, - for the plus side."""
     diff = code_m != code_p
     out = []
@@ -236,7 +227,7 @@ def _region_sums(code_m, code_p, ncode: int, values):
     return out
 
 
-def _accumulate(keys: np.ndarray, values) -> tuple[np.ndarray, list]:
+def accumulate_first_seen(keys: np.ndarray, values) -> tuple[np.ndarray, list]:
     """Sums of ``values`` per key, in the order of the keys' first appearance, each sum
     accumulated in input order (as a dict updated entry by entry)."""
     uk, first, inv = np.unique(keys, return_index=True, return_inverse=True)
@@ -253,7 +244,7 @@ def _add_slab_regions(res: Arrangement, uniq, area, mx, mz, h, ym) -> None:
     ah = a * hk
     s = u[:, 2]
     sp = s != AMBIENT
-    keys, (vol, m0, m1, m2) = _accumulate(s[sp], (ah[sp], mx[keep][sp] * hk[sp],
+    keys, (vol, m0, m1, m2) = accumulate_first_seen(s[sp], (ah[sp], mx[keep][sp] * hk[sp],
                                                   ah[sp] * ym[u[sp, 0]], mz[keep][sp] * hk[sp]))
     for t, k in enumerate(keys.tolist()):
         res.space_volume[k] = vol[t]
@@ -264,7 +255,7 @@ def _add_slab_regions(res: Arrangement, uniq, area, mx, mz, h, ym) -> None:
     if len(es) == 0:
         return
     rows, inv = unique_rows(es)
-    keys, (ev,) = _accumulate(inv, (np.repeat(ah, e.shape[1])[has],))
+    keys, (ev,) = accumulate_first_seen(inv, (np.repeat(ah, e.shape[1])[has],))
     for t, (ei, si) in enumerate(rows[keys].tolist()):
         res.elem_space_volume[(ei, si)] = ev[t]
 
@@ -288,22 +279,15 @@ def _add_space_extents(res: Arrangement, job, space_m, space_p, zmin, zmax) -> N
         res.space_zmin[int(uk[t])], res.space_zmax[int(uk[t])] = lo[t], hi[t]
 
 
-def _probes(pc: dict, jp: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Probe points just on the minus and the plus side of the pieces ``jp``."""
-    eps = tol.probe
-    mid, n = pc["mid"][jp], pc["n"][jp]
-    return mid - eps * n, mid + eps * n
-
-
 def _slabs(res: Arrangement, slabs: list[Slab], pc: dict, jp, job, cls) -> dict:
     """Add all slabs' regions to ``res``; the columns of their lateral contact pieces.
 
     ``cls`` is ``(prim, space, elem)`` of the minus and the plus probes of the pieces
     ``jp`` of the slabs ``job``."""
     (prim_m, space_m, elem_m), (prim_p, space_p, elem_p) = cls
-    uniq, cm, cp = _codes(np.column_stack([job, prim_m, space_m, elem_m]),
+    uniq, cm, cp = region_codes(np.column_stack([job, prim_m, space_m, elem_m]),
                           np.column_stack([job, prim_p, space_p, elem_p]))
-    area, mx, mz = _region_sums(cm, cp, len(uniq),
+    area, mx, mz = region_sums(cm, cp, len(uniq),
                                 (0.5 * pc["G0"][jp], pc["Mx"][jp], pc["Mz"][jp]))
     y0 = np.array([s.y0 for s in slabs], dtype=float)
     y1 = np.array([s.y1 for s in slabs], dtype=float)
@@ -339,9 +323,9 @@ def _planes(slabs: list[Slab], pc: dict, jp, job, cls) -> dict:
     ``cls`` is ``(prim, space)`` below and above the plane at the minus and the plus
     probes of the pieces ``jp`` of the planes ``job``."""
     (pa_m, sa_m, pb_m, sb_m), (pa_p, sa_p, pb_p, sb_p) = cls
-    uniq, cm, cp = _codes(np.column_stack([job, pa_m, pb_m, sa_m, sb_m]),
+    uniq, cm, cp = region_codes(np.column_stack([job, pa_m, pb_m, sa_m, sb_m]),
                           np.column_stack([job, pa_p, pb_p, sa_p, sb_p]))
-    (area,) = _region_sums(cm, cp, len(uniq), (0.5 * pc["G0"][jp],))
+    (area,) = region_sums(cm, cp, len(uniq), (0.5 * pc["G0"][jp],))
     codes = np.flatnonzero((np.abs(area) > tol.area) & (uniq[:, 1] != uniq[:, 2]))
     z0, z1, x0, x1 = _extents(len(uniq), cm, cp, pc, jp)
     y = np.array([s.y0 for s in slabs] + [slabs[-1].y1], dtype=float)
@@ -371,29 +355,6 @@ def _curve_sets(slabs: list[Slab], centers) -> tuple[list, np.ndarray]:
     return sets, np.array(job_set, dtype=np.int64)
 
 
-def _classify_requests(stack: SlabStack, pc: dict, req_set, req_slab):
-    """Regions at the probes of the pieces of curve set ``req_set[r]`` in slab
-    ``req_slab[r]`` for every request ``r``, each distinct (set, slab) classified once.
-
-    Returns the pieces of the requests in order, their request index and ``(prim,
-    space, elem)`` at their minus and at their plus probes."""
-    width = stack.none + 1
-    upair, inv = np.unique(req_set * width + req_slab, return_inverse=True)
-    uset = upair // width
-    jp_u, owner = _job_pieces(pc["set"], uset)
-    pm, pp = _probes(pc, jp_u)
-    si = (upair % width)[owner]
-    prim, space, elem = stack.classify(np.concatenate([si, si]), np.concatenate([pm, pp]))
-    count = np.bincount(pc["set"], minlength=len(uset) and int(uset.max()) + 1)
-    set_start = np.concatenate([[0], np.cumsum(count)])
-    u_start = np.concatenate([[0], np.cumsum(count[uset])])
-    jp, req = _job_pieces(pc["set"], req_set)
-    at = u_start[inv.ravel()[req]] + (jp - set_start[req_set[req]])
-    nu = len(jp_u)
-    return jp, req, (prim[at], space[at], elem[at]), (prim[nu + at], space[nu + at],
-                                                      elem[nu + at])
-
-
 def analyse(slabs: list[Slab], centers: np.ndarray) -> Arrangement:
     """Volumes, moments, contacts of all regions of a list of contiguous slabs.
 
@@ -412,8 +373,8 @@ def analyse(slabs: list[Slab], centers: np.ndarray) -> Arrangement:
     planes = np.arange(ns + 1)
     below = np.where(planes > 0, planes - 1, stack.none)
     above = np.where(planes < ns, planes, stack.none)
-    jp, req, m, p = _classify_requests(
-        stack, pc, np.concatenate([job_set[:ns], job_set[ns:], job_set[ns:]]),
+    jp, req, m, p = stack.classify_pieces(
+        pc, np.concatenate([job_set[:ns], job_set[ns:], job_set[ns:]]),
         np.concatenate([np.arange(ns), below, above]))
     first = np.searchsorted(req, [ns, 2 * ns + 1])  # slabs | planes below | planes above
     s, lo, hi = np.split(np.arange(len(req)), first)

@@ -12,7 +12,9 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["SlabStack"]
+from thermal_core.geometry.tolerance import tol
+
+__all__ = ["SlabStack", "piece_ranges", "probes"]
 
 #: Region id of the surroundings (as in :mod:`thermal_core.geometry.arrangement`).
 _AMBIENT = 0
@@ -28,6 +30,22 @@ def _boxes(slabs: list, attr: str) -> tuple[np.ndarray, np.ndarray]:
             k[i] = int(box[0])
             rect[i] = box[1:]
     return k, rect
+
+
+def piece_ranges(pset: np.ndarray, job_set: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Piece indices of every job (the pieces of its curve set) and their job index."""
+    start = np.searchsorted(pset, np.arange(job_set.max(initial=-1) + 2))
+    cnt = (start[1:] - start[:-1])[job_set]
+    job = np.repeat(np.arange(len(job_set)), cnt)
+    off = np.repeat(start[job_set] - (np.cumsum(cnt) - cnt), cnt)
+    return off + np.arange(len(job)), job
+
+
+def probes(pc: dict, jp: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Probe points just on the minus and the plus side of the pieces ``jp``."""
+    eps = tol.probe
+    mid, n = pc["mid"][jp], pc["n"][jp]
+    return mid - eps * n, mid + eps * n
 
 
 class SlabStack:
@@ -130,3 +148,25 @@ class SlabStack:
         for gi in range(len(c) - 1, -1, -1):
             prim = np.where(elem[gi] >= 0, elem[gi], prim)
         return prim, space, np.ascontiguousarray(elem.T).reshape(n, len(c))
+
+    def classify_pieces(self, pc: dict, req_set, req_slab):
+        """Regions at the probes of the pieces of curve set ``req_set[r]`` in slab
+        ``req_slab[r]`` for every request ``r``, each distinct (set, slab) classified once.
+
+        Returns the pieces of the requests in order, their request index and ``(prim,
+        space, elem)`` at their minus and at their plus probes."""
+        width = self.none + 1
+        upair, inv = np.unique(req_set * width + req_slab, return_inverse=True)
+        uset = upair // width
+        jp_u, owner = piece_ranges(pc["set"], uset)
+        pm, pp = probes(pc, jp_u)
+        si = (upair % width)[owner]
+        prim, space, elem = self.classify(np.concatenate([si, si]), np.concatenate([pm, pp]))
+        count = np.bincount(pc["set"], minlength=len(uset) and int(uset.max()) + 1)
+        set_start = np.concatenate([[0], np.cumsum(count)])
+        u_start = np.concatenate([[0], np.cumsum(count[uset])])
+        jp, req = piece_ranges(pc["set"], req_set)
+        at = u_start[inv.ravel()[req]] + (jp - set_start[req_set[req]])
+        nu = len(jp_u)
+        return jp, req, (prim[at], space[at], elem[at]), (prim[nu + at], space[nu + at],
+                                                          elem[nu + at])

@@ -23,8 +23,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from thermal_core.geometry.arrangement import classify, curves, pieces
+from thermal_core.geometry.arrangement import (
+    accumulate_first_seen,
+    curves,
+    region_codes,
+    region_sums,
+)
+from thermal_core.geometry.cutting import cut_pieces
 from thermal_core.geometry.errors import GeometryError
+from thermal_core.geometry.slab_stack import SlabStack, probes
 from thermal_core.geometry.tolerance import tol
 
 __all__ = ["OilSump", "free_width", "free_widths", "free_volume_below", "union_length",
@@ -275,35 +282,43 @@ class OilSump:
 
     def _space_oil_volumes(self, oil_volume: float) -> dict[int, float]:
         level = self.oil_level_z(oil_volume)
-        out: dict[int, float] = {}
-        origin = self.centers.mean(axis=0)
-        eps = tol.probe
-        for s in self.slabs:
-            if not s.present.any():
-                continue
-            circ, lines = curves(s, self.centers)
-            lines = set(lines) | {(0.0, 1.0, level)}
-            pc = pieces(self.centers, circ, lines, origin)
-            pm, pp = pc["mid"] - eps * pc["n"], pc["mid"] + eps * pc["n"]
-            rows = []
-            for p in (pm, pp):
-                _, space, elem = classify(s, self.centers, p)
-                rows.append(np.column_stack([space, elem, p[:, 1] < level]))
-            allr = np.vstack(rows)
-            uniq, inv = np.unique(allr, axis=0, return_inverse=True)
-            inv = inv.ravel()
-            n = len(pc["L"])
-            cm, cp = inv[:n], inv[n:]
-            diff = cm != cp
-            area = np.bincount(cm[diff], 0.5 * pc["G0"][diff], minlength=len(uniq))
-            area -= np.bincount(cp[diff], 0.5 * pc["G0"][diff], minlength=len(uniq))
-            for row, a in zip(uniq, area, strict=True):
-                sp = int(row[0])
-                if not row[-1] or sp not in self.oil_ids or abs(a) < tol.area:
-                    continue
-                solid = sum(self.fills[int(e)] for e in row[1:-1] if e >= 0)
-                out[sp] = out.get(sp, 0.0) + (1.0 - solid) * a * s.h
+        out = self._oil_below(level)
         total = sum(v for v in out.values() if v > 0)
         if total > 0.0:
             out = {k: max(v, 0.0) * oil_volume / total for k, v in out.items()}
         return out
+
+    def _oil_below(self, level: float) -> dict[int, float]:
+        """Free volume below ``level`` of every oil space [m3] (exact, on the arrangement of
+        every slab's curves and the level line), summed slab by slab."""
+        c = self.centers
+        live = [i for i, s in enumerate(self.slabs) if s.present.any()]
+        if not live:
+            return {}
+        sets, index, slab_set = [], {}, []
+        for i in live:
+            circ, lines = curves(self.slabs[i], c)
+            lines = set(lines) | {(0.0, 1.0, level)}
+            key = (frozenset(circ), frozenset(lines))
+            if key not in index:
+                index[key] = len(sets)
+                sets.append((circ, lines))
+            slab_set.append(index[key])
+        pc = cut_pieces(c, sets, c.mean(axis=0))
+        stack = SlabStack(self.slabs, c)
+        jp, job, m, p = stack.classify_pieces(pc, np.array(slab_set), np.array(live))
+        sides = [np.column_stack([job, space, elem, probe[:, 1] < level])
+                 for (_, space, elem), probe in zip((m, p), probes(pc, jp), strict=True)]
+        uniq, cm, cp = region_codes(*sides)
+        (area,) = region_sums(cm, cp, len(uniq), (0.5 * pc["G0"][jp],))
+        sp = uniq[:, 1]
+        keep = (uniq[:, -1] != 0) & np.isin(sp, list(self.oil_ids)) & ~(np.abs(area) < tol.area)
+        e = uniq[keep, 2:-1]
+        fill = np.array([self.fills.get(int(i), 0.0) for i in range(int(e.max(initial=-1)) + 1)]
+                        + [0.0])
+        solid = np.zeros(len(e))
+        for col in e.T:  # in column order, as a sum over the parts
+            solid = solid + fill[col]  # index -1: the trailing 0.0 (no part)
+        h = np.array([self.slabs[i].h for i in live])[uniq[keep, 0]]
+        keys, (vol,) = accumulate_first_seen(sp[keep], ((1.0 - solid) * area[keep] * h,))
+        return dict(zip(keys.tolist(), vol, strict=True))
