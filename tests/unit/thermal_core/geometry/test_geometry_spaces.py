@@ -183,3 +183,43 @@ def test_free_volume_below_equals_the_full_table(geo):
     for z in zs:
         assert free_volume_below(geo.slabs, geo.centers, fills, z) == \
             table.free_volume_below(z), z
+
+
+def _oil_below_slab_by_slab(sump, level):
+    """Free volume below a level per oil space, one slab's arrangement at a time."""
+    from thermal_core.geometry.arrangement import classify, curves, pieces
+    from thermal_core.geometry.tolerance import tol
+
+    out = {}
+    origin = sump.centers.mean(axis=0)
+    for s in sump.slabs:
+        if not s.present.any():
+            continue
+        circ, lines = curves(s, sump.centers)
+        pc = pieces(sump.centers, circ, set(lines) | {(0.0, 1.0, level)}, origin)
+        rows = []
+        for p in (pc["mid"] - tol.probe * pc["n"], pc["mid"] + tol.probe * pc["n"]):
+            _, space, elem = classify(s, sump.centers, p)
+            rows.append(np.column_stack([space, elem, p[:, 1] < level]))
+        uniq, inv = np.unique(np.vstack(rows), axis=0, return_inverse=True)
+        n = len(pc["L"])
+        cm, cp = inv.ravel()[:n], inv.ravel()[n:]
+        diff = cm != cp
+        area = np.bincount(cm[diff], 0.5 * pc["G0"][diff], minlength=len(uniq))
+        area -= np.bincount(cp[diff], 0.5 * pc["G0"][diff], minlength=len(uniq))
+        for row, a in zip(uniq, area, strict=True):
+            sp = int(row[0])
+            if not row[-1] or sp not in sump.oil_ids or abs(a) < tol.area:
+                continue
+            solid = sum(sump.fills[int(e)] for e in row[1:-1] if e >= 0)
+            out[sp] = out.get(sp, 0.0) + (1.0 - solid) * a * s.h
+    return out
+
+
+def test_oil_below_a_level_equals_the_slab_by_slab_arrangement(geo):
+    for f in (0.1, 0.5, 0.9):
+        level = geo.sump.z_bottom + f * (geo.sump.z_top - geo.sump.z_bottom)
+        mine = geo.sump._oil_below(level)
+        ref = _oil_below_slab_by_slab(geo.sump, level)
+        assert list(mine) == list(ref)
+        assert [float(v) for v in mine.values()] == [float(v) for v in ref.values()]
