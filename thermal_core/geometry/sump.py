@@ -94,27 +94,21 @@ def free_width(z: np.ndarray, discs: np.ndarray, annuli: np.ndarray,
     box : tuple, optional
         The sump's cavity box ``(k, x0, x1, z0, z1)`` in this slab [m].
     """
-    rect = None if box is None else np.asarray(box[1:], dtype=float)[None, :]
-    return _row_widths(z, discs[None], annuli[None], rect)
-
-
-def _row_widths(z, discs, annuli, rect) -> np.ndarray:
-    """Free width at heights ``z`` (N,) with the discs (M, G, 3), annuli (M, K, 5) and
-    cavity boxes ``(x0, x1, z0, z1)`` (M, 4) or None of every row (M = N, or 1 for all)."""
-    dz = z[:, None] - discs[:, :, 1]
-    hw = np.sqrt(np.maximum(discs[:, :, 2] ** 2 - dz * dz, 0.0))
-    inside = np.abs(dz) < discs[:, :, 2]
-    a = np.where(inside, discs[:, :, 0] - hw, np.inf)
-    b = np.where(inside, discs[:, :, 0] + hw, -np.inf)
-    if rect is not None:
-        inb = ((z > rect[:, 2]) & (z < rect[:, 3]))[:, None]
-        a = np.hstack([a, np.where(inb, rect[:, 0, None], np.inf)])
-        b = np.hstack([b, np.where(inb, rect[:, 1, None], -np.inf)])
+    dz = z[:, None] - discs[None, :, 1]
+    hw = np.sqrt(np.maximum(discs[None, :, 2] ** 2 - dz * dz, 0.0))
+    inside = np.abs(dz) < discs[None, :, 2]
+    a = np.where(inside, discs[None, :, 0] - hw, np.inf)
+    b = np.where(inside, discs[None, :, 0] + hw, -np.inf)
+    if box is not None:
+        _, x0, x1, z0, z1 = box
+        inb = ((z > z0) & (z < z1))[:, None]
+        a = np.hstack([a, np.where(inb, x0, np.inf)])
+        b = np.hstack([b, np.where(inb, x1, -np.inf)])
     w = union_length(a, b)
-    if annuli.shape[1]:
-        dze = z[:, None] - annuli[:, :, 1]
-        chords = _chord(annuli[:, :, 3], dze) - _chord(annuli[:, :, 2], dze)
-        solid = annuli[:, :, 4] * chords
+    if len(annuli):
+        dze = z[:, None] - annuli[None, :, 1]
+        chords = _chord(annuli[None, :, 3], dze) - _chord(annuli[None, :, 2], dze)
+        solid = annuli[None, :, 4] * chords
         w = w - solid.sum(axis=1)
     return np.maximum(w, 0.0)
 
@@ -147,10 +141,9 @@ def free_widths(z: np.ndarray, slabs: list, centers: np.ndarray,
     """:func:`free_width` at heights ``z`` (N,) of every slab with a present group, by slab
     index [m].
 
-    Slabs with the same discs, annuli and box share one evaluation, and only the heights
-    inside a disc or the box are evaluated (the width is zero elsewhere); layouts of one
-    shape (number of discs and annuli, box or not) are evaluated together, row by row as
-    :func:`free_width` evaluates one slab."""
+    Slabs with the same discs, annuli and box share one evaluation (as :func:`free_width`
+    evaluates one slab), and only the heights inside a disc or the box are evaluated (the
+    width is zero elsewhere)."""
     layouts: dict[tuple, tuple] = {}
     slab_layout: dict[int, tuple] = {}
     for i, s in enumerate(slabs):
@@ -160,21 +153,12 @@ def free_widths(z: np.ndarray, slabs: list, centers: np.ndarray,
         key = tuple((a.shape, a.tobytes()) if a is not None else None for a in lay)
         layouts.setdefault(key, lay)
         slab_layout[i] = key
-    groups: dict[tuple, list[tuple]] = {}
-    for key, (discs, ann, rect) in layouts.items():
-        groups.setdefault((len(discs), len(ann), rect is None), []).append(key)
     width = {}
-    for (_, _, no_box), keys in groups.items():
-        rows = [_active(z, layouts[k][0], layouts[k][2]) for k in keys]
-        rep = np.repeat(np.arange(len(keys)), [len(r) for r in rows])
-        discs = np.stack([layouts[k][0] for k in keys])[rep]
-        ann = np.stack([layouts[k][1] for k in keys])[rep]
-        rect = None if no_box else np.stack([layouts[k][2] for k in keys])[rep]
-        w = _row_widths(z[np.concatenate(rows)], discs, ann, rect)
-        bounds = np.cumsum([0] + [len(r) for r in rows])
-        for j, k in enumerate(keys):
-            width[k] = np.zeros(len(z))
-            width[k][rows[j]] = w[bounds[j]:bounds[j + 1]]
+    for key, (discs, ann, rect) in layouts.items():
+        rows = _active(z, discs, rect)
+        width[key] = np.zeros(len(z))
+        box = None if rect is None else (0, *rect)
+        width[key][rows] = free_width(z[rows], discs, ann, box)
     return {i: width[k] for i, k in slab_layout.items()}
 
 
