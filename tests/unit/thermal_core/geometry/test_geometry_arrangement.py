@@ -92,3 +92,65 @@ def test_ratio_rule_and_pitch_point_planes():
     # pitch radii 0.05 / 0.10: the radical axis of the pitch circles is at the pitch point
     wp = fit_weights(2, [(0, 1, 0.05**2 - 0.10**2)])
     assert radical_line(c1, c2, wp[0], wp[1])[1] == pytest.approx(0.05)
+
+
+def _analyse_slab_by_slab(slabs, centers):
+    """Volumes, lateral and axial contact rows, one slab and one slab plane at a time."""
+    from thermal_core.geometry.arrangement import curves, orientation, pieces
+    from thermal_core.geometry.tolerance import tol
+
+    origin = centers.mean(axis=0)
+    vol, lat, ax = {}, [], []
+
+    def probe(circ, lines):
+        pc = pieces(centers, circ, lines, origin)
+        return pc, (pc["mid"] - tol.probe * pc["n"], pc["mid"] + tol.probe * pc["n"])
+
+    def codes(pc, rows_m, rows_p):
+        uniq, inv = np.unique(np.vstack([rows_m, rows_p]), axis=0, return_inverse=True)
+        cm, cp = inv.ravel()[:len(rows_m)], inv.ravel()[len(rows_m):]
+        d = cm != cp
+        return uniq, np.bincount(cm[d], 0.5 * pc["G0"][d], minlength=len(uniq)) - \
+            np.bincount(cp[d], 0.5 * pc["G0"][d], minlength=len(uniq))
+
+    cs = [curves(s, centers) for s in slabs]
+    for s, (circ, lines) in zip(slabs, cs, strict=True):
+        pc, (pm, pp) = probe(circ, lines)
+        m, p = classify(s, centers, pm), classify(s, centers, pp)
+        uniq, area = codes(pc, np.column_stack([*m[:2], m[2]]),
+                           np.column_stack([*p[:2], p[2]]))
+        for row, a in zip(uniq, area, strict=True):
+            if abs(a) >= tol.area and row[1] != AMBIENT:
+                vol[int(row[1])] = vol.get(int(row[1]), 0.0) + a * s.h
+        dp = m[0] != p[0]
+        lat += list(zip(m[0][dp], p[0][dp], pc["L"][dp] * s.h, orientation(pc["n"][dp]),
+                        strict=True))
+    ends = [None, *slabs, None]
+    sets = [(set(), set()), *cs, (set(), set())]
+    for k in range(len(slabs) + 1):
+        (c0, l0), (c1, l1) = sets[k], sets[k + 1]
+        pc, (pm, pp) = probe(c0 | c1, l0 | l1)
+        sides = [np.column_stack([classify(ends[k], centers, q)[0],
+                                  classify(ends[k + 1], centers, q)[0],
+                                  classify(ends[k], centers, q)[1],
+                                  classify(ends[k + 1], centers, q)[1]]) for q in (pm, pp)]
+        uniq, area = codes(pc, *sides)
+        ax += [(*u[:2], a) for u, a in zip(uniq, area, strict=True)
+               if abs(a) > tol.area and u[0] != u[1]]
+    return vol, lat, ax
+
+
+@pytest.mark.parametrize("name", ["paper_example", "vw_id3"])
+def test_analyse_equals_the_slab_by_slab_arrangement(name):
+    from thermal_core.gearbox import load_gearbox
+    from thermal_core.geometry import build_geometry
+
+    geo = build_geometry(load_gearbox(name))
+    res = analyse(geo.slabs, geo.centers)
+    vol, lat, ax = _analyse_slab_by_slab(geo.slabs, geo.centers)
+    assert list(res.space_volume) == list(vol)
+    assert [float(v) for v in res.space_volume.values()] == [float(v) for v in vol.values()]
+    mine = res.lateral[["a", "b", "area_m2", "orient_a"]].itertuples(index=False, name=None)
+    assert [tuple(map(float, r)) for r in mine] == [tuple(map(float, r)) for r in lat]
+    mine = res.axial[["a", "b", "area_m2"]].itertuples(index=False, name=None)
+    assert [tuple(map(float, r)) for r in mine] == [tuple(map(float, r)) for r in ax]
