@@ -391,16 +391,18 @@ def _describe(t: pd.DataFrame, registry, centroids, wall: float, gearbox) -> pd.
         cols["radius_m"].append(pa.r_out if pa is not None else math.nan)
         cols["perimeter_m"].append(2.0 * math.pi * pa.r_out if shaft_end else math.nan)
         cols["fin_length_m"].append(pa.length if shaft_end else math.nan)
-    out = pd.DataFrame(cols)
     # characteristic lengths of housing faces towards ambient, per segment and orientation
-    amb = ((out["kind_a"] == "housing_segment") & (out["kind_b"] == "ambient")).to_numpy()
-    char = _ambient_lengths(t, amb, out["orientation"].to_numpy())
-    if amb.any():
-        out.loc[amb, "characteristic_length_m"] = char[amb]
-    order = {p: i for i, p in enumerate(ALLOWED_PAIRS)}
-    out["_o"] = [order[(a, b)] for a, b in zip(out["role_a"], out["role_b"], strict=True)]
-    out = out.sort_values(["_o", "node_a", "node_b", "orientation"], kind="stable")
-    return out.drop(columns="_o").reset_index(drop=True)
+    amb = np.array([ka == "housing_segment" and kb == "ambient"
+                    for ka, kb in zip(cols["kind_a"], cols["kind_b"], strict=True)], dtype=bool)
+    char = _ambient_lengths(t, amb, np.array(cols["orientation"], dtype=object))
+    cols["characteristic_length_m"] = [float(char[i]) if amb[i] else v
+                                       for i, v in enumerate(cols["characteristic_length_m"])]
+    # Table 2 order of the pairs, then names and orientation (a stable sort)
+    rank = {p: i for i, p in enumerate(ALLOWED_PAIRS)}
+    key = list(zip([rank[ab] for ab in zip(cols["role_a"], cols["role_b"], strict=True)],
+                   cols["node_a"], cols["node_b"], cols["orientation"], strict=True))
+    order = sorted(range(len(key)), key=key.__getitem__)
+    return pd.DataFrame({c: [v[i] for i in order] for c, v in cols.items()})
 
 
 def contacts_by_node(table: pd.DataFrame) -> dict[str, list[dict]]:
