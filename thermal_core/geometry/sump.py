@@ -23,11 +23,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from thermal_core.geometry.arrangement import classify, curves, pieces
+from thermal_core.geometry.arrangement import (
+    accumulate_first_seen,
+    curves,
+    region_codes,
+    region_sums,
+)
+from thermal_core.geometry.cutting import cut_pieces
 from thermal_core.geometry.errors import GeometryError
+from thermal_core.geometry.slab_stack import SlabStack, probes
 from thermal_core.geometry.tolerance import tol
 
-__all__ = ["OilSump", "free_width", "union_length", "gear_immersion"]
+__all__ = ["OilSump", "free_width", "free_widths", "free_volume_below", "union_length",
+           "gear_immersion"]
 
 
 def gear_immersion(level, tip_bottom, tip_diameter):
@@ -105,6 +113,87 @@ def free_width(z: np.ndarray, discs: np.ndarray, annuli: np.ndarray,
     return np.maximum(w, 0.0)
 
 
+def _slab_layout(slab, centers: np.ndarray, fills: dict) -> tuple | None:
+    """Discs (G, 3), annuli (K, 5) and cavity box rectangle (or None) of a slab's free
+    width (None without a present group)."""
+    pres = np.flatnonzero(slab.present)
+    if not len(pres):
+        return None
+    discs = np.column_stack([centers[pres], slab.rc[pres]])
+    keep = slab.present[slab.iv_group]
+    g = slab.iv_group[keep]
+    ann = np.column_stack([centers[g], slab.iv_lo[keep], slab.iv_hi[keep],
+                           [fills[int(i)] for i in slab.iv_id[keep]]]).reshape(-1, 5)
+    rect = None if slab.cbox is None else np.asarray(slab.cbox[1:], dtype=float)
+    return discs, ann, rect
+
+
+def _active(z: np.ndarray, discs: np.ndarray, rect) -> np.ndarray:
+    """Heights inside a disc or the box: elsewhere the free width is zero."""
+    on = (np.abs(z[:, None] - discs[None, :, 1]) < discs[None, :, 2]).any(axis=1)
+    if rect is not None:
+        on |= (z > rect[2]) & (z < rect[3])
+    return np.flatnonzero(on)
+
+
+def free_widths(z: np.ndarray, slabs: list, centers: np.ndarray,
+                fills: dict) -> dict[int, np.ndarray]:
+    """:func:`free_width` at heights ``z`` (N,) of every slab with a present group, by slab
+    index [m].
+
+    Slabs with the same discs, annuli and box share one evaluation (as :func:`free_width`
+    evaluates one slab), and only the heights inside a disc or the box are evaluated (the
+    width is zero elsewhere)."""
+    layouts: dict[tuple, tuple] = {}
+    slab_layout: dict[int, tuple] = {}
+    for i, s in enumerate(slabs):
+        lay = _slab_layout(s, centers, fills)
+        if lay is None:
+            continue
+        key = tuple((a.shape, a.tobytes()) if a is not None else None for a in lay)
+        layouts.setdefault(key, lay)
+        slab_layout[i] = key
+    width = {}
+    for key, (discs, ann, rect) in layouts.items():
+        rows = _active(z, discs, rect)
+        width[key] = np.zeros(len(z))
+        box = None if rect is None else (0, *rect)
+        width[key][rows] = free_width(z[rows], discs, ann, box)
+    return {i: width[k] for i, k in slab_layout.items()}
+
+
+def _level_grid(slabs, centers: np.ndarray) -> tuple[float, float, np.ndarray]:
+    """Lowest and highest point of the cavity and the heights of the level table [m]."""
+    zlo, zhi = np.inf, -np.inf
+    for s in slabs:
+        for gi in np.flatnonzero(s.present):
+            zlo = min(zlo, centers[gi, 1] - s.rc[gi])
+            zhi = max(zhi, centers[gi, 1] + s.rc[gi])
+        if s.cbox is not None:
+            zlo = min(zlo, s.cbox[3])
+    return float(zlo), float(zhi), np.linspace(zlo, zhi, tol.level_samples)
+
+
+def _volume_table(z: np.ndarray, slabs, centers: np.ndarray, fills: dict) -> np.ndarray:
+    """Free volume below each height of ``z`` (trapezoidal rule, not scaled) [m3]."""
+    dvdz = np.zeros_like(z)
+    widths = free_widths(z, slabs, centers, fills)
+    for i, s in enumerate(slabs):
+        if i in widths:
+            dvdz += s.h * widths[i]
+    return np.concatenate([[0.0], np.cumsum(0.5 * (dvdz[1:] + dvdz[:-1]) * np.diff(z))])
+
+
+def free_volume_below(slabs, centers, fills: dict, z: float) -> float:
+    """``OilSump(slabs, centers, fills, None, set()).free_volume_below(z)`` [m3]: the level
+    table is evaluated only up to the second height above ``z`` (each entry depends on the
+    heights below it only)."""
+    centers = np.asarray(centers, dtype=float)
+    grid = _level_grid(slabs, centers)[2]
+    n = min(int(np.searchsorted(grid, z, side="right")) + 2, len(grid))
+    return float(np.interp(z, grid[:n], _volume_table(grid[:n], slabs, centers, fills)))
+
+
 class OilSump:
     """Oil level and oil per space at rest for the slabs of a gearbox.
 
@@ -131,27 +220,8 @@ class OilSump:
         self.centers = np.asarray(centers, dtype=float)
         self.fills = fills
         self.free_volume = free_volume
-        zlo, zhi = np.inf, -np.inf
-        for s in slabs:
-            for gi in np.flatnonzero(s.present):
-                zlo = min(zlo, self.centers[gi, 1] - s.rc[gi])
-                zhi = max(zhi, self.centers[gi, 1] + s.rc[gi])
-            if s.cbox is not None:
-                zlo = min(zlo, s.cbox[3])
-        self.z_bottom, self.z_top = float(zlo), float(zhi)
-        z = np.linspace(zlo, zhi, tol.level_samples)
-        dvdz = np.zeros_like(z)
-        for s in slabs:
-            pres = np.flatnonzero(s.present)
-            if not len(pres):
-                continue
-            discs = np.column_stack([self.centers[pres], s.rc[pres]])
-            keep = np.isin(s.iv_group, pres)
-            g = s.iv_group[keep]
-            ann = np.column_stack([self.centers[g], s.iv_lo[keep], s.iv_hi[keep],
-                                   [fills[int(i)] for i in s.iv_id[keep]]]).reshape(-1, 5)
-            dvdz += s.h * free_width(z, discs, ann, s.cbox)
-        v = np.concatenate([[0.0], np.cumsum(0.5 * (dvdz[1:] + dvdz[:-1]) * np.diff(z))])
+        self.z_bottom, self.z_top, z = _level_grid(slabs, self.centers)
+        v = _volume_table(z, slabs, self.centers, fills)
         if free_volume is None:
             free_volume = self.free_volume = float(v[-1])
         elif v[-1] > 0.0:
@@ -196,35 +266,43 @@ class OilSump:
 
     def _space_oil_volumes(self, oil_volume: float) -> dict[int, float]:
         level = self.oil_level_z(oil_volume)
-        out: dict[int, float] = {}
-        origin = self.centers.mean(axis=0)
-        eps = tol.probe
-        for s in self.slabs:
-            if not s.present.any():
-                continue
-            circ, lines = curves(s, self.centers)
-            lines = set(lines) | {(0.0, 1.0, level)}
-            pc = pieces(self.centers, circ, lines, origin)
-            pm, pp = pc["mid"] - eps * pc["n"], pc["mid"] + eps * pc["n"]
-            rows = []
-            for p in (pm, pp):
-                _, space, elem = classify(s, self.centers, p)
-                rows.append(np.column_stack([space, elem, p[:, 1] < level]))
-            allr = np.vstack(rows)
-            uniq, inv = np.unique(allr, axis=0, return_inverse=True)
-            inv = inv.ravel()
-            n = len(pc["L"])
-            cm, cp = inv[:n], inv[n:]
-            diff = cm != cp
-            area = np.bincount(cm[diff], 0.5 * pc["G0"][diff], minlength=len(uniq))
-            area -= np.bincount(cp[diff], 0.5 * pc["G0"][diff], minlength=len(uniq))
-            for row, a in zip(uniq, area, strict=True):
-                sp = int(row[0])
-                if not row[-1] or sp not in self.oil_ids or abs(a) < tol.area:
-                    continue
-                solid = sum(self.fills[int(e)] for e in row[1:-1] if e >= 0)
-                out[sp] = out.get(sp, 0.0) + (1.0 - solid) * a * s.h
+        out = self._oil_below(level)
         total = sum(v for v in out.values() if v > 0)
         if total > 0.0:
             out = {k: max(v, 0.0) * oil_volume / total for k, v in out.items()}
         return out
+
+    def _oil_below(self, level: float) -> dict[int, float]:
+        """Free volume below ``level`` of every oil space [m3] (exact, on the arrangement of
+        every slab's curves and the level line), summed slab by slab."""
+        c = self.centers
+        live = [i for i, s in enumerate(self.slabs) if s.present.any()]
+        if not live:
+            return {}
+        sets, index, slab_set = [], {}, []
+        for i in live:
+            circ, lines = curves(self.slabs[i], c)
+            lines = set(lines) | {(0.0, 1.0, level)}
+            key = (frozenset(circ), frozenset(lines))
+            if key not in index:
+                index[key] = len(sets)
+                sets.append((circ, lines))
+            slab_set.append(index[key])
+        pc = cut_pieces(c, sets, c.mean(axis=0))
+        stack = SlabStack(self.slabs, c)
+        jp, job, m, p = stack.classify_pieces(pc, np.array(slab_set), np.array(live))
+        sides = [np.column_stack([job, space, elem, probe[:, 1] < level])
+                 for (_, space, elem), probe in zip((m, p), probes(pc, jp), strict=True)]
+        uniq, cm, cp = region_codes(*sides)
+        (area,) = region_sums(cm, cp, len(uniq), (0.5 * pc["G0"][jp],))
+        sp = uniq[:, 1]
+        keep = (uniq[:, -1] != 0) & np.isin(sp, list(self.oil_ids)) & ~(np.abs(area) < tol.area)
+        e = uniq[keep, 2:-1]
+        fill = np.array([self.fills.get(int(i), 0.0) for i in range(int(e.max(initial=-1)) + 1)]
+                        + [0.0])
+        solid = np.zeros(len(e))
+        for col in e.T:  # in column order, as a sum over the parts
+            solid = solid + fill[col]  # index -1: the trailing 0.0 (no part)
+        h = np.array([self.slabs[i].h for i in live])[uniq[keep, 0]]
+        keys, (vol,) = accumulate_first_seen(sp[keep], ((1.0 - solid) * area[keep] * h,))
+        return dict(zip(keys.tolist(), vol, strict=True))

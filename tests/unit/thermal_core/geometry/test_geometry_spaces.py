@@ -11,7 +11,7 @@ from thermal_core.config_loader import shipped_configs
 from thermal_core.gearbox import load_gearbox
 from thermal_core.geometry import build_geometry
 from thermal_core.geometry.arrangement import Slab
-from thermal_core.geometry.sump import OilSump, free_width, union_length
+from thermal_core.geometry.sump import OilSump, free_width, free_widths, union_length
 
 
 @pytest.fixture(scope="module", params=shipped_configs())
@@ -139,3 +139,87 @@ def test_sump_of_a_horizontal_cylinder_matches_the_circular_segment():
     for d in (0.01, 0.05, 0.1, 0.17):
         v = h * (R**2 * math.acos(1 - d / R) - (R - d) * math.sqrt(2 * R * d - d * d))
         assert sump.oil_level_z(v) == pytest.approx(d - R, abs=2e-4)
+
+
+def test_free_widths_of_many_slabs_equal_each_slab_alone():
+    """Shared layouts, heights outside every disc, a box and a slab without a group."""
+    rng = np.random.default_rng(3)
+    centers = np.array([[0.0, 0.0], [0.09, 0.02], [0.05, 0.11]])
+    fills = {30 + k: float(f) for k, f in enumerate(rng.uniform(0.2, 1.0, 6))}
+    slabs = []
+    for j in range(8):
+        present = np.array([True, j % 2 == 0, j % 3 != 1]) if j != 5 else np.zeros(3, bool)
+        rc = np.array([0.06, 0.05, 0.04]) + 0.002 * (j % 3)
+        k = j % 4
+        box = (0, -0.06, 0.06, -0.09, 0.0) if j in (2, 6) else None
+        slabs.append(Slab(0.0, 0.1 + j, present, rc, rc + 0.005, np.arange(10, 13),
+                          np.arange(20, 23), np.zeros(3), np.zeros(3),
+                          np.arange(k) % 3, np.full(k, 0.01), np.full(k, 0.02 + 0.001 * j),
+                          np.arange(30, 30 + k), box, box))
+    slabs.append(slabs[0])  # the same layout twice
+    z = np.linspace(-0.12, 0.2, 301)  # also heights above and below all discs
+    widths = free_widths(z, slabs, centers, fills)
+    assert sorted(widths) == [i for i in range(len(slabs)) if i != 5]
+    for i, w in widths.items():
+        s = slabs[i]
+        pres = np.flatnonzero(s.present)
+        keep = s.present[s.iv_group]
+        ann = np.column_stack([centers[s.iv_group[keep]], s.iv_lo[keep], s.iv_hi[keep],
+                               [fills[int(e)] for e in s.iv_id[keep]]]).reshape(-1, 5)
+        alone = free_width(z, np.column_stack([centers[pres], s.rc[pres]]), ann, s.cbox)
+        assert np.array_equal(w, alone), i
+    low = z < -0.07  # below every disc: only the box has free width
+    assert np.all(widths[0][low] == 0.0) and widths[2][low].max() > 0.1
+
+
+def test_free_volume_below_equals_the_full_table(geo):
+    from thermal_core.geometry.sump import free_volume_below
+
+    fills = {i: p.fill for i, p in geo.registry.parts.items()}
+    table = OilSump(geo.slabs, geo.centers, fills, None, set())
+    zs = np.concatenate([[table.z_bottom - 0.01, table.z_bottom, table.z_top, table.z_top + 1],
+                         table.z_table[[1, 17, 600]], np.linspace(table.z_bottom, table.z_top, 7)
+                         + 1e-5])
+    for z in zs:
+        assert free_volume_below(geo.slabs, geo.centers, fills, z) == \
+            table.free_volume_below(z), z
+
+
+def _oil_below_slab_by_slab(sump, level):
+    """Free volume below a level per oil space, one slab's arrangement at a time."""
+    from thermal_core.geometry.arrangement import classify, curves, pieces
+    from thermal_core.geometry.tolerance import tol
+
+    out = {}
+    origin = sump.centers.mean(axis=0)
+    for s in sump.slabs:
+        if not s.present.any():
+            continue
+        circ, lines = curves(s, sump.centers)
+        pc = pieces(sump.centers, circ, set(lines) | {(0.0, 1.0, level)}, origin)
+        rows = []
+        for p in (pc["mid"] - tol.probe * pc["n"], pc["mid"] + tol.probe * pc["n"]):
+            _, space, elem = classify(s, sump.centers, p)
+            rows.append(np.column_stack([space, elem, p[:, 1] < level]))
+        uniq, inv = np.unique(np.vstack(rows), axis=0, return_inverse=True)
+        n = len(pc["L"])
+        cm, cp = inv.ravel()[:n], inv.ravel()[n:]
+        diff = cm != cp
+        area = np.bincount(cm[diff], 0.5 * pc["G0"][diff], minlength=len(uniq))
+        area -= np.bincount(cp[diff], 0.5 * pc["G0"][diff], minlength=len(uniq))
+        for row, a in zip(uniq, area, strict=True):
+            sp = int(row[0])
+            if not row[-1] or sp not in sump.oil_ids or abs(a) < tol.area:
+                continue
+            solid = sum(sump.fills[int(e)] for e in row[1:-1] if e >= 0)
+            out[sp] = out.get(sp, 0.0) + (1.0 - solid) * a * s.h
+    return out
+
+
+def test_oil_below_a_level_equals_the_slab_by_slab_arrangement(geo):
+    for f in (0.1, 0.5, 0.9):
+        level = geo.sump.z_bottom + f * (geo.sump.z_top - geo.sump.z_bottom)
+        mine = geo.sump._oil_below(level)
+        ref = _oil_below_slab_by_slab(geo.sump, level)
+        assert list(mine) == list(ref)
+        assert [float(v) for v in mine.values()] == [float(v) for v in ref.values()]
