@@ -104,15 +104,15 @@ def _salvage(path: Path) -> dict:
     return found
 
 
-#: Largest key range searched when a table's largest key cannot be read (ids of a run
-#: count up from 1; a run of more evaluations is read up to its readable maximum).
-SALVAGE_KEY_LIMIT = 1 << 24
+#: Most range queries of one table's salvage: a damaged page costs about two per level of
+#: the halving (some 20 for a run of 1000 evaluations); a table damaged throughout stops here.
+SALVAGE_QUERIES = 4096
 
 
 def _readable_rows(conn, sql: str, key: str | None, table: str) -> list:
     """Every row of ``sql`` that SQLite can still read: all at once, else (with an integer
-    primary ``key``) by key ranges, a failing range split in halves down to single keys.
-    A damaged page costs its own rows and about two queries per level of the halving."""
+    primary ``key`` whose largest value is readable) by key ranges, a failing range split in
+    halves down to single keys, at most :data:`SALVAGE_QUERIES` queries."""
     try:
         return conn.execute(sql).fetchall()
     except sqlite3.Error:
@@ -121,11 +121,13 @@ def _readable_rows(conn, sql: str, key: str | None, table: str) -> list:
     try:
         hi = conn.execute(f"SELECT max({key}) FROM {table}").fetchone()[0]
     except sqlite3.Error:
-        hi = None
-    hi = SALVAGE_KEY_LIMIT if hi is None else int(hi)
-    rows, todo = [], [(0, hi)]
-    while todo:
+        return []  # not even the key index is readable: nothing to search by
+    if hi is None:
+        return []
+    rows, todo, budget = [], [(0, int(hi))], SALVAGE_QUERIES
+    while todo and budget > 0:
         lo, up = todo.pop()
+        budget -= 1
         try:
             rows += conn.execute(f"{sql} WHERE {key} BETWEEN ? AND ?", (lo, up)).fetchall()
         except sqlite3.Error:

@@ -49,3 +49,29 @@ def test_rows_around_a_damaged_page_are_salvaged(tmp_path):
     assert N - 2 * per_page <= len(ids) < N     # one page's rows lost, the rest kept
     assert ids == sorted(ids) and ids[0] == 1 and ids[-1] == N
     assert found["meta"]["problem"] == {"objectives": ["f"]}
+
+
+def test_a_table_damaged_throughout_ends_within_the_query_budget(tmp_path, monkeypatch):
+    path, leaves, page = _archive(tmp_path)
+    if not leaves:
+        pytest.skip("this SQLite has no dbstat table")
+    with open(path, "r+b") as fh:  # every leaf page but the last (its largest id) overwritten
+        for victim in leaves[:-1]:
+            fh.seek((victim - 1) * page)
+            fh.write(b"\xff" * page)
+    queries = []
+    real = repair._readable_rows
+
+    def counted(conn, sql, key, table):
+        conn.set_trace_callback(queries.append)
+        try:
+            return real(conn, sql, key, table)
+        finally:
+            conn.set_trace_callback(None)
+    monkeypatch.setattr(repair, "_readable_rows", counted)
+    monkeypatch.setattr(repair, "SALVAGE_QUERIES", 100)
+    found = repair._salvage(path)
+    assert len(found["evaluations"]) < N / len(leaves) + 1  # at most the last page's rows
+    assert found["meta"]["problem"] == {"objectives": ["f"]}
+    ranged = [q for q in queries if "BETWEEN" in q and "evaluations" in q]
+    assert len(ranged) == 100  # stopped at the budget, not at 2 N queries
