@@ -347,9 +347,11 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=15)
     ap.add_argument("--bound-s", type=float, default=60.0, help="time bound of one case [s]")
     ap.add_argument("--out", type=Path, default=Path("results/fuzz_inputs"))
-    ap.add_argument("--quick", action="store_true", help="6 cases per kind")
+    ap.add_argument("--quick", action="store_true",
+                    help="2 cases per kind (the script's run; tests/integration/"
+                         "test_fuzz_inputs.py runs the campaign itself in make test)")
     a = ap.parse_args(argv)
-    res = campaign(6 if a.quick else a.cases, a.seed, a.bound_s)
+    res = campaign(2 if a.quick else a.cases, a.seed, a.bound_s)
     a.out.mkdir(parents=True, exist_ok=True)
     (a.out / "fuzz_inputs.json").write_text(json.dumps(res, indent=2, default=str))
     for kind, c in res["counts"].items():

@@ -21,7 +21,9 @@ _spec.loader.exec_module(fuzz)
 @pytest.mark.parametrize("kind", fuzz.KINDS)
 def test_generated_inputs_have_only_the_allowed_outcomes(kind, monkeypatch):
     monkeypatch.setenv("MPLBACKEND", "Agg")
-    res = fuzz.campaign(8, seed=1500 + fuzz.KINDS.index(kind), bound_s=60.0, kinds=(kind,))
+    # run directories cost a toy optimisation each: fewer of them in make test
+    n = 4 if kind == "rundir" else 8
+    res = fuzz.campaign(n, seed=1500 + fuzz.KINDS.index(kind), bound_s=60.0, kinds=(kind,))
     assert res["total"]["broken"] == 0, res["broken"]
     assert res["total"]["rejected"] > 0
 
