@@ -30,7 +30,7 @@ All tolerances are in :data:`~thermal_core.geometry.tolerance.tol`.
 
 from __future__ import annotations
 
-from functools import cached_property
+from functools import cached_property, partial
 from pathlib import Path
 
 import numpy as np
@@ -175,11 +175,12 @@ class GearboxGeometry:
         from thermal_core.geometry.elements import _density
 
         bare = build_segments(reg, self.zonings, arr, contacts, _density(mat), mat,
-                              self._segment_solid)
+                              partial(_segment_solid, self.slabs, self.centers))
         self.features = housing_features(gearbox, self.elements, reg, arr, bare)
         self.contacts = apply_feature_areas(contacts, self.features)
         self.segments = bare if not self.features else build_segments(
-            reg, self.zonings, arr, self.contacts, _density(mat), mat, self._segment_solid,
+            reg, self.zonings, arr, self.contacts, _density(mat), mat,
+            partial(_segment_solid, self.slabs, self.centers),
             {k: v["volume"] for k, v in self.features.items()})
         self.segment_grid = segment_grid(self.segments, self.zonings)
         amb = self.contacts[(self.contacts["kind_a"] == "housing_segment")
@@ -245,11 +246,6 @@ class GearboxGeometry:
         vols = self.sump.space_oil_volumes(oil_volume)
         return {o.name: vols.get(o.node_id, 0.0) for o in self.oil_spaces}
 
-    def _segment_solid(self, node_id: int):
-        from thermal_core.geometry.housing import to_trimesh
-        from thermal_core.geometry.solids import region_solid
-
-        return to_trimesh(region_solid(self.slabs, self.centers, node_id, "housing_segment"))
 
     def housing_record(self) -> dict:
         """Key figures of the housing for ``housing.json`` (mm, dm3, kg, m2; see
@@ -317,6 +313,19 @@ class GearboxGeometry:
         from thermal_core.geometry.export import export_geometry
 
         return export_geometry(self, out_dir)
+
+
+def _segment_solid(slabs, centers, node_id: int):
+    """The triangulated solid of a housing segment (what :meth:`HousingSegment.mesh` calls).
+
+    A function of the slabs, not a method of the geometry: a segment holding a bound method
+    would make geometry -> ``segment_grid`` (an object array, which Python's cycle collector
+    cannot look into) -> segment -> geometry a cycle that is never freed, one geometry per
+    design of a study."""
+    from thermal_core.geometry.housing import to_trimesh
+    from thermal_core.geometry.solids import region_solid
+
+    return to_trimesh(region_solid(slabs, centers, node_id, "housing_segment"))
 
 
 def build_geometry(gearbox) -> GearboxGeometry:
