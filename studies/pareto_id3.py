@@ -11,7 +11,8 @@ with its Pareto report. With ``--compare DIR`` it also runs the legacy formulati
 same seed and prints both hypervolumes at equal numbers of simulations, in the same fixed
 box (``hv_reference`` of run.json).
 
-Default: the ``default`` preset into ``results/pareto_id3``. ``--quick``: the ``smoke`` preset.
+Default: the ``default`` preset into ``results/pareto_id3``. ``--quick``: the ``smoke``
+preset at population 4, one generation.
 
 Run: ``python studies/pareto_id3.py [--preset NAME] [--workers N] [--seed S] [--out DIR]
 [--compare] [--quick]``.
@@ -64,13 +65,14 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true")
     a = ap.parse_args(argv)
     preset, workers = ("smoke", "1") if a.quick else (a.preset, str(a.workers))
+    size = ["--pop", "4", "--gens", "1"] if a.quick else []  # the smoke preset, smaller
     runs = {"screened": a.out}
     if a.compare or a.quick:
         runs["legacy"] = a.out.with_name(a.out.name + "_legacy")
     for formulation, out in runs.items():
         rc = gearheat(["optimize", "--base", "vw_id3", "--preset", preset, "--workers", workers,
-                       "--seed", str(a.seed), "--formulation", formulation, "--out", str(out),
-                       "--no-progress"])
+                       *size, "--seed", str(a.seed), "--formulation", formulation,
+                       "--out", str(out), "--no-progress"])
         if rc:
             return rc
     box = json.loads((a.out / "run.json").read_text())["hv_reference"]
