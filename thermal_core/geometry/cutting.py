@@ -159,13 +159,32 @@ def _circle_pieces(f, cc, pc, pl, delta, o) -> dict:
     idx, th = np.concatenate(idx), np.concatenate(th)
     forced_end = th == _TWO_PI
     th = np.where(forced_end, _TWO_PI, np.mod(th, _TWO_PI))
-    order = np.lexsort((th, idx))
-    idx, th = idx[order], th[order]
-    same = idx[1:] == idx[:-1]
-    ta, tb, ci = th[:-1][same], th[1:][same], idx[:-1][same]
-    keep = tb - ta > tol.zero
-    ta, tb, ci = ta[keep], tb[keep], ci[keep]
+    ta, tb, ci = _intervals(idx, th)
     return _arc_integrals(cc[ci], cr[ci], ta, tb, o) | {"_item": ci}
+
+
+def _intervals(idx, t):
+    """Consecutive cut parameters ``t`` of each curve ``idx`` as pieces ``(ta, tb, curve)``,
+    empty pieces dropped."""
+    order = np.lexsort((t, idx))
+    idx, t = idx[order], t[order]
+    same = idx[1:] == idx[:-1]
+    ta, tb, item = t[:-1][same], t[1:][same], idx[:-1][same]
+    keep = tb - ta > tol.zero
+    return ta[keep], tb[keep], item[keep]
+
+
+def _line_crossings(f, u, p0, keep=None):
+    """(line i, line j, parameter on i) of every crossing of two lines of one set (not
+    parallel; ``keep`` a mask over the candidate pairs, beside i != j)."""
+    ln, ls = f["ln"], f["ls"]
+    i, j = _pairs(f["nl"], f["l0"][:-1], f["nl"], f["l0"][:-1])
+    m = (i != j) if keep is None else keep(i, j) & (i != j)
+    i, j = i[m], j[m]
+    den = u[i, 0] * ln[j, 0] + u[i, 1] * ln[j, 1]
+    m = ~(np.abs(den) < tol.zero)
+    i, j, den = i[m], j[m], den[m]
+    return i, j, (ls[j] - (p0[i, 0] * ln[j, 0] + p0[i, 1] * ln[j, 1])) / den
 
 
 def _line_ranges(f, cc, u, p0, pc, pl, proj):
@@ -182,13 +201,7 @@ def _line_ranges(f, cc, u, p0, pc, pl, proj):
     thi = np.where(has, (hi + tol.margin) - base, 1.0)
     # the sides and floor of a sump box below all circles meet at its corners
     axis = (np.abs(ln[:, 0]) == 1.0) | (np.abs(ln[:, 1]) == 1.0)
-    i, j = _pairs(f["nl"], f["l0"][:-1], f["nl"], f["l0"][:-1])
-    m = axis[i] & axis[j] & (i != j)
-    i, j = i[m], j[m]
-    den = u[i, 0] * ln[j, 0] + u[i, 1] * ln[j, 1]
-    m = ~(np.abs(den) < tol.zero)
-    i, j, den = i[m], j[m], den[m]
-    t = (ls[j] - (p0[i, 0] * ln[j, 0] + p0[i, 1] * ln[j, 1])) / den
+    i, _, t = _line_crossings(f, u, p0, keep=lambda i, j: axis[i] & axis[j])
     np.minimum.at(tlo, i, t - tol.margin)
     np.maximum.at(thi, i, t + tol.margin)
     return tlo, thi
@@ -196,8 +209,7 @@ def _line_ranges(f, cc, u, p0, pc, pl, proj):
 
 def _line_cuts(f, cc, u, p0, pc, pl, delta, tlo, thi):
     """(line index, parameter) of every cut of the lines: ends, circles, other lines."""
-    cr, ln, ls = f["cr"], f["ln"], f["ls"]
-    nl = len(ls)
+    cr, nl = f["cr"], len(f["ls"])
     idx, tt = [np.arange(nl), np.arange(nl)], [tlo, thi]
     ok = np.abs(delta) < cr[pc]
     if ok.any():
@@ -212,14 +224,9 @@ def _line_cuts(f, cc, u, p0, pc, pl, delta, tlo, thi):
         ii, kk = pc[t], pl[t]
         idx.append(kk)
         tt.append(np.einsum("ij,ij->i", cc[ii] - p0[kk], u[kk]))
-    i, j = _pairs(f["nl"], f["l0"][:-1], f["nl"], f["l0"][:-1])
-    m = i != j
-    i, j = i[m], j[m]
-    den = u[i, 0] * ln[j, 0] + u[i, 1] * ln[j, 1]
-    m = ~(np.abs(den) < tol.zero)
-    i, j, den = i[m], j[m], den[m]
+    i, _, t = _line_crossings(f, u, p0)
     idx.append(i)
-    tt.append((ls[j] - (p0[i, 0] * ln[j, 0] + p0[i, 1] * ln[j, 1])) / den)
+    tt.append(t)
     return np.concatenate(idx), np.concatenate(tt)
 
 
@@ -231,12 +238,7 @@ def _line_pieces(f, cc, pc, pl, delta, proj, o) -> dict:
     tlo, thi = _line_ranges(f, cc, u, p0, pc, pl, proj)
     idx, tt = _line_cuts(f, cc, u, p0, pc, pl, delta, tlo, thi)
     tt = np.clip(tt, tlo[idx], thi[idx])
-    order = np.lexsort((tt, idx))
-    idx, tt = idx[order], tt[order]
-    same = idx[1:] == idx[:-1]
-    ta, tb, li = tt[:-1][same], tt[1:][same], idx[:-1][same]
-    keep = tb - ta > tol.zero
-    ta, tb, li = ta[keep], tb[keep], li[keep]
+    ta, tb, li = _intervals(idx, tt)
     n = ln[li]
     pa = p0[li] + ta[:, None] * u[li]
     pb = p0[li] + tb[:, None] * u[li]
