@@ -45,6 +45,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 
 from optimizer.records import STATUS_FAILED, EvaluationRecord, evaluate_design, format_error
 from optimizer.scratch import PoolScratch, remove_parent_scratch
+from optimizer.screening import screen_violation
 from optimizer.spec import ProblemSpec
 from optimizer.worker_env import single_thread_workers
 from thermal_core.errors import ConfigError, InputError
@@ -93,9 +94,10 @@ def _watch_parent(run_pid: int, ppid: int) -> None:
             os._exit(0)
 
 
-def _init_worker(evaluate, objectives, constraints, run_pid: int | None = None) -> None:
+def _init_worker(evaluate, objectives, constraints, run_pid: int | None = None,
+                 screen=None) -> None:
     global _WORKER
-    _WORKER = (evaluate, tuple(objectives), tuple(constraints))
+    _WORKER = (evaluate, tuple(objectives), tuple(constraints), screen)
     if run_pid is not None:
         threading.Thread(target=_watch_parent, args=(run_pid, os.getppid()),
                          name="gearheat-orphan-watch", daemon=True).start()
@@ -110,8 +112,30 @@ def _started() -> int:
 
 
 def _pool_task(design: dict, h: str) -> EvaluationRecord:
-    evaluate, objectives, constraints = _WORKER
+    evaluate, objectives, constraints, _ = _WORKER
     return evaluate_design(evaluate, design, objectives, constraints, h)
+
+
+def _pool_screen(designs: list[dict]) -> list[float]:
+    """Screen violations of a chunk of designs in a pool worker."""
+    screen = _WORKER[3]
+    return [screen_violation(screen, d) for d in designs]
+
+
+def _chunks(items: list, k: int) -> list[list]:
+    """``items`` in ``k`` consecutive chunks of (nearly) equal length (none empty)."""
+    k = max(1, min(k, len(items)))
+    size, extra = divmod(len(items), k)
+    out, a = [], 0
+    for j in range(k):
+        b = a + size + (j < extra)
+        out.append(items[a:b])
+        a = b
+    return out
+
+
+def _screen_here(spec: ProblemSpec, designs: list[dict]) -> list[float]:
+    return [screen_violation(spec.screen, d) for d in designs]
 
 
 def _crash_record(
@@ -140,6 +164,10 @@ class _InProcess:
         s = self.spec
         for i, design, h in jobs:
             yield i, evaluate_design(s.evaluate, design, s.objectives, s.constraints, h)
+
+    def screen(self, designs: list[dict]) -> list[float]:
+        """Screen violations of ``designs``, in their order (here, one after the other)."""
+        return _screen_here(self.spec, designs)
 
     def close(self) -> None:
         pass
@@ -172,7 +200,7 @@ class _Pool:
             max_workers=self.workers,
             mp_context=self.ctx,
             initializer=_init_worker,
-            initargs=(s.evaluate, s.objectives, s.constraints, os.getpid()),
+            initargs=(s.evaluate, s.objectives, s.constraints, os.getpid(), s.screen),
         )
         for _ in range(self.workers):  # start (and warm) every worker now, not on demand
             pool.submit(_started)
@@ -209,6 +237,21 @@ class _Pool:
                 rec = _crash_record(self.spec, d, h, exc, "process-pool")
                 self._restart()
             yield i, rec
+
+    def screen(self, designs: list[dict]) -> list[float]:
+        """Screen violations of ``designs`` in their order, one chunk per worker.
+
+        The sampling and mating of a screened study ask for many candidates per generation
+        (most fail a cheap check): screened here, one after the other, they would leave the
+        workers idle while the run screens. A pool that breaks while screening is made anew
+        and the designs are screened in this process.
+        """
+        try:
+            parts = list(self.pool.map(_pool_screen, _chunks(designs, self.workers)))
+        except Exception:  # BrokenProcessPool: the screens are pure, do them here
+            self._restart()
+            return _screen_here(self.spec, designs)
+        return [v for part in parts for v in part]
 
     def _restart(self) -> None:
         self._kill_workers()
@@ -334,6 +377,11 @@ class _Dask:
             except Exception as exc:  # a killed worker; evaluate() errors are caught inside
                 rec = _crash_record(s, d, h, exc, "dask")
             yield i, rec
+
+    def screen(self, designs: list[dict]) -> list[float]:
+        """Screen violations of ``designs`` in their order, in this process: a screen takes
+        milliseconds, less than a round trip to a scheduler's workers."""
+        return _screen_here(self.spec, designs)
 
     def close(self) -> None:
         self.client.close()

@@ -372,7 +372,7 @@ def _run_loop(spec: ProblemSpec, arch: Archive, s: _Settings):
     try:
         base = spec.base_design
         if base is not None and design_hash(base) not in cache:
-            backend = s.backend(spec)
+            backend = _backend(spec, s, algorithm)
             _evaluate_batch([base], 0, cache, arch, backend, None, s.clock)
             if last == 0:
                 front.add([cache[design_hash(base)]])
@@ -380,12 +380,21 @@ def _run_loop(spec: ProblemSpec, arch: Archive, s: _Settings):
             front.fix_box(spec, cache.get(design_hash(base)))
         for gen in range(last + 1, s.n_gen + 1):
             if backend is None:
-                backend = s.backend(spec)
+                backend = _backend(spec, s, algorithm)
             _run_generation(spec, algorithm, gen, s, cache, arch, backend, front, key_hash)
     finally:
         if backend is not None:
             backend.close()
     return algorithm
+
+
+def _backend(spec: ProblemSpec, s: _Settings, algorithm):
+    """The run's backend; the algorithm's screener (if any) screens on its workers."""
+    backend = s.backend(spec)
+    screener = getattr(algorithm, "screener", None)
+    if screener is not None and spec.screen is not None:
+        screener.mapper = backend.screen
+    return backend
 
 
 def _newest_intact_state(arch: Archive, last: int):

@@ -50,13 +50,20 @@ def screen_violation(screen, design: dict) -> float:
 
 
 class Screener:
-    """The spec whose ``screen`` the operators call; a cache of violations by design hash."""
+    """The spec whose ``screen`` the operators call; a cache of violations by design hash.
+
+    ``mapper`` (set by the runner to its backend's ``screen``, not pickled) screens a list
+    of designs at once, on the backend's workers; without one the designs are screened here,
+    one after the other. Either way the violations come back in the order of the designs,
+    so the candidates do not depend on where they were screened.
+    """
 
     def __init__(self, decode=None, encode=None):
         self.spec = None
         self.decode, self.encode = decode, encode  # X rows -> designs, design -> X row
         self._cache: dict[str, float] = {}
         self.n_screened = 0
+        self.mapper = None
 
     def __getstate__(self):
         return {"decode": self.decode, "encode": self.encode}
@@ -71,14 +78,17 @@ class Screener:
         """Screen violation of every row of X (a population's X)."""
         if self.spec is None:
             raise RuntimeError("no problem attached to the screener (optimizer.screening.attach)")
-        out = []
-        for d in self.decode(self.spec, X):
-            h = design_hash(d)
-            if h not in self._cache:
-                self._cache[h] = screen_violation(self.spec.screen, d)
-                self.n_screened += 1
-            out.append(self._cache[h])
-        return np.array(out, dtype=float)
+        designs = self.decode(self.spec, X)
+        hashes = [design_hash(d) for d in designs]
+        todo = {h: d for h, d in zip(hashes, designs, strict=True) if h not in self._cache}
+        if todo:
+            if self.mapper is not None and len(todo) > 1:
+                values = self.mapper(list(todo.values()))
+            else:
+                values = [screen_violation(self.spec.screen, d) for d in todo.values()]
+            self._cache.update(zip(todo, (float(v) for v in values), strict=True))
+            self.n_screened += len(todo)
+        return np.array([self._cache[h] for h in hashes], dtype=float)
 
     def base_X(self):
         """The base design in the algorithm's encoding, or None."""

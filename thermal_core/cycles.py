@@ -24,6 +24,7 @@ times within a year.
 from __future__ import annotations
 
 import csv
+import functools
 import io
 import math
 from dataclasses import dataclass
@@ -335,6 +336,14 @@ def _read_cycle_csv(path: Path, name: str) -> DriveCycle:
     return DriveCycle(name, np.asarray(times), np.asarray(speeds) * _KMH)
 
 
+@functools.cache
+def _shipped_cycle(name: str) -> DriveCycle:
+    """A shipped cycle, read once per process (the files ship with the package and a
+    :class:`DriveCycle` is frozen with read-only arrays, so every caller may share it; an
+    optimisation run reads its cycle for every design otherwise, about 20 ms each)."""
+    return _read_cycle_csv(CYCLE_DIR / CYCLE_FILES[name], name)
+
+
 def load_cycle(name_or_path: str | Path = DEFAULT_CYCLE) -> DriveCycle:
     """A shipped cycle by name or a user cycle from a CSV file.
 
@@ -359,7 +368,7 @@ def load_cycle(name_or_path: str | Path = DEFAULT_CYCLE) -> DriveCycle:
         header as row 1, and the column).
     """
     if isinstance(name_or_path, str) and name_or_path in CYCLE_FILES:
-        return _read_cycle_csv(CYCLE_DIR / CYCLE_FILES[name_or_path], name_or_path)
+        return _shipped_cycle(name_or_path)
     path = Path(name_or_path)
     if not path.is_file():
         raise InputError(

@@ -117,6 +117,18 @@ def _load_cached(path: str) -> tuple[dict[str, Material], dict[str, str]]:
     return materials, lookup
 
 
+@lru_cache(maxsize=1)
+def _default_key() -> str:
+    return str(Path(MATERIALS_FILE).resolve())
+
+
+def _key(path: str | Path | None) -> str:
+    """The cache key of a materials file: its resolved path (the shipped file's resolved
+    once per process: resolving costs about 0.1 ms, and a model build looks up thousands of
+    materials)."""
+    return _default_key() if not path else str(Path(path).resolve())
+
+
 def load_materials(path: str | Path | None = None) -> dict[str, Material]:
     """Read a materials TOML file (default: the shipped one) into ``{name: Material}``.
 
@@ -130,7 +142,7 @@ def load_materials(path: str | Path | None = None) -> dict[str, Material]:
     dict
         Materials by table key (a copy; the parsed file is cached).
     """
-    materials, _ = _load_cached(str(Path(path or MATERIALS_FILE).resolve()))
+    materials, _ = _load_cached(_key(path))
     return dict(materials)
 
 
@@ -158,7 +170,7 @@ def get_material(name: str, path: str | Path | None = None) -> Material:
     ConfigError
         ``material = '<name>': known: ...`` for an unknown name.
     """
-    materials, lookup = _load_cached(str(Path(path or MATERIALS_FILE).resolve()))
+    materials, lookup = _load_cached(_key(path))
     key = lookup.get(str(name).strip().lower()) if isinstance(name, str) else None
     if key is None:
         raise ConfigError("material", name, "known: " + ", ".join(sorted(materials)))

@@ -215,3 +215,14 @@ def test_unknown_name():
 def test_drive_cycle_validation(t, v, pattern):
     with pytest.raises(InputError, match=pattern):
         DriveCycle("x", np.array(t), np.array(v))
+
+
+def test_shipped_cycle_is_read_once_and_shared_read_only():
+    """A shipped cycle is parsed once per process; the shared object cannot be altered."""
+    a = load_cycle("wltc3b")
+    b = load_cycle("wltc3b")
+    assert a is b
+    with pytest.raises(ValueError):
+        a.speed_m_s[0] = 99.0
+    with pytest.raises(AttributeError):
+        a.name = "other"  # frozen

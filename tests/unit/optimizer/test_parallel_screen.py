@@ -1,0 +1,76 @@
+"""The screen of a screened study runs on the backend's workers, in the designs' order."""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import time
+
+import numpy as np
+
+from optimizer.backends import _chunks, make_backend
+from optimizer.pymoo_adapter import designs_of
+from optimizer.screening import Screener, screen_violation
+from optimizer.toy_problems import screened_toy_screen, screened_toy_spec
+
+
+def pid_screen(design: dict) -> dict:
+    """A screen whose only violation is the process id that ran it (50 ms each, so that
+    the second worker takes the second chunk)."""
+    time.sleep(0.05)
+    return {"pid": float(os.getpid())}
+
+
+def test_chunks_keep_order_and_cover_everything():
+    items = list(range(11))
+    for k in (1, 2, 3, 11, 20):
+        parts = _chunks(items, k)
+        assert [x for p in parts for x in p] == items
+        assert all(parts) and len(parts) == min(k, len(items))
+        assert max(map(len, parts)) - min(map(len, parts)) <= 1
+
+
+def test_pool_screens_on_its_workers_in_order():
+    spec = dataclasses.replace(screened_toy_spec(), screen=pid_screen)
+    designs = [dict(spec.base_design, teeth=17 + i) for i in range(8)]
+    pool = make_backend(spec, 2, None, "process", None)
+    try:
+        pids = pool.screen(designs)
+    finally:
+        pool.close()
+    assert len(pids) == 8 and os.getpid() not in pids
+    assert len(set(pids)) == 2                 # one chunk per worker
+    assert pids[:4] == [pids[0]] * 4 and pids[4:] == [pids[4]] * 4   # in the designs' order
+
+
+def test_pool_screen_gives_the_in_process_values():
+    spec = screened_toy_spec()
+    rng = np.random.default_rng(5)
+    designs = [dict(spec.base_design, width_mm=float(w)) for w in rng.uniform(5, 40, 9)]
+    pool = make_backend(spec, 2, None, "process", None)
+    try:
+        got = pool.screen(designs)
+    finally:
+        pool.close()
+    assert got == [screen_violation(screened_toy_screen, d) for d in designs]
+    assert any(v > 0 for v in got) and any(v == 0 for v in got)
+
+
+def test_screener_hands_only_new_designs_to_its_mapper_once():
+    spec = screened_toy_spec()
+    screener = Screener(designs_of, None)
+    screener.attach(spec)
+    batches = []
+
+    def mapper(designs):
+        batches.append(len(designs))
+        return [screen_violation(spec.screen, d) for d in designs]
+
+    screener.mapper = mapper
+    rows = [(20, 1, 10.0, 5.0), (21, 0, 12.0, 6.0), (20, 1, 10.0, 5.0)]
+    X = [dict(zip(("teeth", "oil", "width_mm", "phase_deg"), r, strict=True)) for r in rows]
+    first = screener.violations(X)
+    again = screener.violations(X)
+    assert batches == [2]                       # the repeated row and the second call: cached
+    assert np.array_equal(first, again) and first[0] == first[2]
+    assert screener.n_screened == 2
