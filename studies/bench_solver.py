@@ -211,16 +211,20 @@ def _bearing(net: _Nodes, rng, name: str, seg: int, o: int, housing: np.ndarray)
     return ro
 
 
+def _step_row(pb: NetworkProblem, x: np.ndarray, k: int) -> np.ndarray:
+    """The inputs of ``x`` in solver step ``k``: its row ``k // pb.substeps`` if it is
+    given per input step, else ``x`` itself."""
+    return x[pb.input_row(k)] if x.ndim == 2 else x
+
+
 def _dense_parts(pb: NetworkProblem, k: int):
-    """Dense ``K`` and forcing pieces of step k (no prescribed nodes in the benchmark)."""
+    """Dense ``K`` and forcing pieces of solver step k (no prescribed nodes in the benchmark)."""
     n = pb.n_nodes
-    g = pb.conductance_W_per_K[k] if pb.conductance_W_per_K.ndim == 2 else pb.conductance_W_per_K
-    cd = pb.capacity_flow_W_per_K[k] if pb.capacity_flow_W_per_K.ndim == 2 \
-        else pb.capacity_flow_W_per_K
-    p = pb.power_W[k] if pb.power_W.ndim == 2 else pb.power_W
-    c = pb.power_temp_coeff_per_K[k] if pb.power_temp_coeff_per_K.ndim == 2 \
-        else pb.power_temp_coeff_per_K
-    r = pb.power_ref_C[k] if pb.power_ref_C.ndim == 2 else pb.power_ref_C
+    g = _step_row(pb, pb.conductance_W_per_K, k)
+    cd = _step_row(pb, pb.capacity_flow_W_per_K, k)
+    p = _step_row(pb, pb.power_W, k)
+    c = _step_row(pb, pb.power_temp_coeff_per_K, k)
+    r = _step_row(pb, pb.power_ref_C, k)
     K = np.zeros((n + 1, n + 1))
     la = np.where(pb.link_a < 0, n, pb.link_a)
     lb = np.where(pb.link_b < 0, n, pb.link_b)
@@ -275,8 +279,7 @@ def _free_parts(pb: NetworkProblem, k: int, T: np.ndarray):
     """Step k reduced to its free nodes: ``K``, ambient column and sources of the free nodes
     (the prescribed ones, held at their value, as forcing), the free mask and ``T`` with the
     prescribed values set."""
-    fixed_all = np.atleast_2d(pb.fixed_C)
-    fx = fixed_all[min(k, len(fixed_all) - 1)]
+    fx = _step_row(pb, pb.fixed_C, k)
     free = np.isnan(fx)
     T = np.where(free, T, fx)
     Kf, amb, src = _dense_parts(pb, k)
@@ -363,22 +366,19 @@ def radau_reference(pb: NetworkProblem, rtol: float = 1e-8, atol: float = 1e-10,
 
 
 def refine(pb: NetworkProblem, r: int) -> NetworkProblem:
-    """``pb`` with every grid step split into ``r`` (inputs repeated; constant ambient)."""
+    """``pb`` with every grid step split into ``r`` (the same input rows, ``r`` times the
+    substeps per row; constant ambient)."""
     from thermal_core.coupling import fine_grid
-
-    def rep(x):
-        x = np.asarray(x)
-        return np.repeat(x, r, axis=0) if x.ndim == 2 else x
 
     return make_problem(pb.names, pb.capacity_J_per_K, fine_grid(pb.time_s, r),
                         initial_C=pb.initial_C, link_a=pb.link_a, link_b=pb.link_b,
-                        conductance_W_per_K=rep(pb.conductance_W_per_K),
+                        conductance_W_per_K=pb.conductance_W_per_K,
                         flow_from=pb.flow_from, flow_to=pb.flow_to,
-                        capacity_flow_W_per_K=rep(pb.capacity_flow_W_per_K),
-                        power_W=rep(pb.power_W),
-                        power_temp_coeff_per_K=rep(pb.power_temp_coeff_per_K),
-                        power_ref_C=rep(pb.power_ref_C), fixed_C=rep(pb.fixed_C),
-                        ambient_C=float(pb.ambient_at_points()[0]))
+                        capacity_flow_W_per_K=pb.capacity_flow_W_per_K,
+                        power_W=pb.power_W, power_temp_coeff_per_K=pb.power_temp_coeff_per_K,
+                        power_ref_C=pb.power_ref_C, fixed_C=pb.fixed_C,
+                        ambient_C=float(pb.ambient_at_points()[0]),
+                        substeps=pb.substeps * r)
 
 
 #: Tolerances tried for Radau, loosest first; the first within the accuracy is timed.

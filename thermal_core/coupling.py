@@ -93,17 +93,18 @@ def step_terms(model, ld: LoadState, T_ref: np.ndarray, amb: float,
 def step_problem(model, ld: LoadState, cap: np.ndarray, terms: StepTerms, initial_C,
                  amb: float, substeps: int):
     """The network problem of the steps of ``ld`` with ``terms``, each step split into
-    ``substeps`` solver steps (inputs constant over a load step)."""
+    ``substeps`` solver steps (inputs constant over a load step: one row per load step,
+    ``NetworkProblem.substeps`` solver steps per row)."""
     net = model.network
-    rep = _repeater(substeps)
     st = terms.state
     return make_problem(net.names, cap, fine_grid(ld.steps.time_s, substeps),
                         initial_C=initial_C, link_a=net.link_a, link_b=net.link_b,
-                        conductance_W_per_K=rep(st.conductance_W_per_K),
+                        conductance_W_per_K=st.conductance_W_per_K,
                         flow_from=net.flow_from, flow_to=net.flow_to,
-                        capacity_flow_W_per_K=rep(st.capacity_flow_W_per_K),
-                        power_W=rep(terms.power_W), power_temp_coeff_per_K=rep(terms.coeff),
-                        power_ref_C=rep(terms.T_ref), fixed_C=net.fixed_C, ambient_C=amb)
+                        capacity_flow_W_per_K=st.capacity_flow_W_per_K,
+                        power_W=terms.power_W, power_temp_coeff_per_K=terms.coeff,
+                        power_ref_C=terms.T_ref, fixed_C=net.fixed_C, ambient_C=amb,
+                        substeps=substeps)
 
 
 def predict_trajectory(model, ld: LoadState, cap: np.ndarray, T_start: float, amb: float,
@@ -175,8 +176,3 @@ def fine_grid(t: np.ndarray, s: int) -> np.ndarray:
         return t
     fine = (t[:-1, None] + np.diff(t)[:, None] * (np.arange(s)[None, :] / s)).ravel()
     return np.append(fine, t[-1])
-
-
-def _repeater(s: int):
-    """Repeat per-step rows for the substeps of each step."""
-    return (lambda a: a) if s == 1 else (lambda a: np.repeat(a, s, axis=0))

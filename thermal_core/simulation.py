@@ -120,11 +120,10 @@ def simulate(model: GearboxModel, load, *, method: str = "trbdf2",
     else:
         last = _picard(model, ld, cap, T_start, amb, method, substeps, convection, passes,
                        picard_tol_K, progress)
-    return _result(model, ld, last, method, coupling, substeps, output_every, t0, t_build)
+    return _result(model, ld, last, method, coupling, output_every, t0, t_build)
 
 
-def _result(model, ld, last, method, coupling, substeps, output_every, t0,
-            t_build) -> SimulationResult:
+def _result(model, ld, last, method, coupling, output_every, t0, t_build) -> SimulationResult:
     """The checked energy account and the tables and summary of the last pass (``t0``: when
     the simulation started, ``t_build``: how long the model took [s])."""
     ls, sol = ld.steps, last.solution
@@ -137,7 +136,7 @@ def _result(model, ld, last, method, coupling, substeps, output_every, t0,
     summary = replace(summary, range_notes=tuple(ld.oil.warnings))
     if model.drive_unit is not None:
         losses, components, summary = _with_drive_unit(model, ls, last, losses, components,
-                                                       summary, substeps)
+                                                       summary)
     return SimulationResult(
         gearbox_name=model.name, load_name=ls.name, method=method,
         temperatures=_temperature_table(model.network, ls, last.T, output_every),
@@ -149,12 +148,13 @@ def _result(model, ld, last, method, coupling, substeps, output_every, t0,
                    "total_s": time.perf_counter() - t0})
 
 
-def _with_drive_unit(model, ls, last, losses, components, summary, substeps):
+def _with_drive_unit(model, ls, last, losses, components, summary):
     """The motor and inverter loss components, the heat across the couplings per step and
     in total, and the hotspot of every subsystem (:mod:`thermal_core.motor.results`)."""
     from thermal_core.motor.results import coupling_heat_W, motor_component_table
 
-    G = np.asarray(last.problem.conductance_W_per_K)[::substeps][: ls.steps]
+    # one row per load step (the problem's input steps; its solver substeps share the row)
+    G = np.asarray(last.problem.conductance_W_per_K)[: ls.steps]
     heat = coupling_heat_W(model.network, G, last.T)
     losses = losses.assign(**{f"{k}_W": v for k, v in heat.items()})
     components = pd.concat([components, motor_component_table(model, ls, last.T)], axis=1)

@@ -16,8 +16,9 @@ with ``P_i(T) = P_i0 (1 + c_i (T_i - T_ref,i))``. Written as ``C dT/dt = -K T + 
 sources and the couplings to ambient and prescribed nodes.
 
 Inputs are piecewise constant over a step: step ``k`` covers ``[t_k, t_k+1)`` and uses row
-``k`` of every per-step array (conductances, flows, powers, coefficients, prescribed
-temperatures). The ambient temperature is given at the grid points and is linear in between.
+``k // substeps`` of every per-step array (conductances, flows, powers, coefficients,
+prescribed temperatures; ``substeps`` solver steps per input step, default 1). The ambient
+temperature is given at the grid points and is linear in between.
 
 Methods (registry :data:`METHODS`):
 
@@ -26,7 +27,8 @@ Methods (registry :data:`METHODS`):
     a trapezoidal stage to ``t_k + gamma h`` followed by a BDF2 stage to ``t_k + h``. One-step,
     L-stable and second order; both stages use the step-``k`` inputs, so the method stays second
     order when inputs jump at step boundaries. With this ``gamma`` both stages have the same
-    matrix ``C/(gamma h/2) + K``, which is factorised once per step.
+    matrix ``C/(gamma h/2) + K``, which is factorised once per step (and not again in a
+    step whose input row and step size are those of a kept factor).
 ``euler``
     Backward (implicit) Euler, first order, L-stable.
 ``paper``

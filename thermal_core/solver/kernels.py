@@ -9,6 +9,16 @@ assembles, factorises and solves through :func:`_assemble_factor_solve`; the sec
 stage reuses the factor through :func:`_forcing_solve`. :func:`_transient_kernel` is the
 whole time loop of one method (see :mod:`thermal_core.solver` for the schemes).
 
+Factor reuse. The matrix of every method depends only on the step size ``h`` and the input
+row of the step (capacities, conductances, capacity flows, ``P c`` and the prescribed mask;
+the ``paper`` diagonal also through ``h``). The time loop keeps the factors of the last
+:data:`_FACTOR_SLOTS` distinct (row, ``h``) pairs and a step whose row and bitwise-equal
+``h`` are those of a kept factor solves with it instead of assembling and factorising
+again: the same operations on the same numbers give the same factor, so the result is
+bitwise that of refactorising. Two slots because a step of 1 s split into 3 substeps on
+the grid ``t_k + j/3`` has step sizes ``(a, b, a)`` in the last bit (1/3 of a power of two
+is not a multiple of the grid's spacing), so the third substep finds the first one's factor.
+
 Every function is compiled with ``@njit(cache=True)``; the helpers of the time loop also with
 ``inline="always"``, so that the loop compiles to one function without per-step calls. The
 per-step inputs travel as the tuple ``ins = (fx, src, q, la, lb, g, ff, ft, cd)``
@@ -40,11 +50,16 @@ from thermal_core.solver.methods import (
     TRBDF2_GAMMA,
 )
 
+_FACTOR_SLOTS = 2
+"""Factors kept by the time loop for reuse: the last this many distinct (row, h) pairs."""
+
 __all__ = [
+    "_FACTOR_SLOTS",
     "_assemble",
     "_assemble_factor_solve",
     "_energy_terms",
     "_euler_step",
+    "_factor_slot",
     "_flux",
     "_forcing",
     "_forcing_solve",
@@ -270,33 +285,37 @@ def _forcing_solve(rhs, x, T, ta, ins, fac, skip_amb, ws):  # pragma: no cover -
 
 
 @njit(cache=True, inline="always")
-def _assemble_factor_solve(capdiag, rhs, x, T, ta, ins, fac, skip_amb, ws):  # pragma: no cover
+def _assemble_factor_solve(capdiag, rhs, x, T, ta, ins, fac, skip_amb, ws,
+                           refactor):  # pragma: no cover
     """Assemble ``diag(capdiag) + K``, factorise it in ``ws[0]`` and solve for ``x``.
 
     ``rhs`` as for :func:`_forcing_solve`; ``skip_amb`` leaves the ambient links of the free
-    nodes out of matrix and forcing (``paper`` method). Returns -1, or the elimination row
-    whose pivot is not positive (then nothing is solved).
+    nodes out of matrix and forcing (``paper`` method). Without ``refactor`` ``ws[0]``
+    already holds the factor of this matrix (:func:`_factor_slot`) and only the solve runs.
+    Returns -1, or the elimination row whose pivot is not positive (then nothing is solved).
     """
     fx, _src, q, la, lb, g, ff, ft, cd = ins
     _perm, sptr, _sidx, upd, dgo, lp, fp = fac
-    a = ws[0]
-    _assemble(a, capdiag, fx, q, la, lb, g, ff, ft, cd, dgo, lp, fp, skip_amb)
-    bad = _lu_factor(a, capdiag.shape[0], sptr, upd)
-    if bad >= 0:
-        return bad
+    if refactor:
+        a = ws[0]
+        _assemble(a, capdiag, fx, q, la, lb, g, ff, ft, cd, dgo, lp, fp, skip_amb)
+        bad = _lu_factor(a, capdiag.shape[0], sptr, upd)
+        if bad >= 0:
+            return bad
     _forcing_solve(rhs, x, T, ta, ins, fac, skip_amb, ws)
     return -1
 
 
 @njit(cache=True, inline="always")
 def _trbdf2_step(h, ta0, ta1, C, T, T1, ins, fac, bnd, ws, F, Tg, capdiag, acc,
-                 de):  # pragma: no cover
+                 de, refactor):  # pragma: no cover
     """One TR-BDF2 step from ``T`` (at ``t_k``) to ``T1`` (at ``t_k + h``).
 
     Trapezoidal stage to ``t_k + gamma h`` (``Tg``), BDF2 stage to ``t_k + h``, one factor
-    for both. ``acc`` = (acc0, acc1, acc2) receive the energy totals at the three points,
-    ``de`` the energy increments (losses, to ambient, to prescribed) [J]. Returns -1 or
-    the elimination row of a bad pivot.
+    for both (built unless ``refactor`` is False: ``ws[0]`` holds it). ``acc`` = (acc0,
+    acc1, acc2) receive the energy totals at the three points, ``de`` the energy increments
+    (losses, to ambient, to prescribed) [J]. Returns -1 or the elimination row of a bad
+    pivot.
     """
     fx, src, q, la, lb, g, ff, ft, cd = ins
     bl, bf, fixed_ids = bnd
@@ -310,7 +329,7 @@ def _trbdf2_step(h, ta0, ta1, C, T, T1, ins, fac, bnd, ws, F, Tg, capdiag, acc,
     _flux(F, T, ta0, fx, src, q, la, lb, g, ff, ft, cd, False, acc0)
     for i in range(n):
         rhs[i] = capdiag[i] * T[i] + F[i]
-    bad = _assemble_factor_solve(capdiag, rhs, Tg, T, tag, ins, fac, False, ws)
+    bad = _assemble_factor_solve(capdiag, rhs, Tg, T, tag, ins, fac, False, ws, refactor)
     if bad >= 0:
         return bad
     _energy_terms(Tg, tag, fx, src, q, la, lb, g, ff, ft, cd, bl, bf, fixed_ids, acc1)
@@ -324,8 +343,10 @@ def _trbdf2_step(h, ta0, ta1, C, T, T1, ins, fac, bnd, ws, F, Tg, capdiag, acc,
 
 
 @njit(cache=True, inline="always")
-def _euler_step(h, ta1, C, T, T1, ins, fac, bnd, ws, capdiag, acc2, de):  # pragma: no cover
-    """One backward Euler step from ``T`` to ``T1``; ``de`` and the return as for TR-BDF2."""
+def _euler_step(h, ta1, C, T, T1, ins, fac, bnd, ws, capdiag, acc2, de,
+                refactor):  # pragma: no cover
+    """One backward Euler step from ``T`` to ``T1``; ``de``, ``refactor`` and the return as
+    for TR-BDF2."""
     fx, src, q, la, lb, g, ff, ft, cd = ins
     bl, bf, fixed_ids = bnd
     n = T.shape[0]
@@ -334,7 +355,7 @@ def _euler_step(h, ta1, C, T, T1, ins, fac, bnd, ws, capdiag, acc2, de):  # prag
         capdiag[i] = 0.0 if fx[i] else C[i] / h
     for i in range(n):
         rhs[i] = capdiag[i] * T[i]
-    bad = _assemble_factor_solve(capdiag, rhs, T1, T, ta1, ins, fac, False, ws)
+    bad = _assemble_factor_solve(capdiag, rhs, T1, T, ta1, ins, fac, False, ws, refactor)
     if bad >= 0:
         return bad
     _energy_terms(T1, ta1, fx, src, q, la, lb, g, ff, ft, cd, bl, bf, fixed_ids, acc2)
@@ -373,11 +394,12 @@ def _paper_diagonal(h, C, fx, la, lb, g, capdiag, heff, decay, ln):  # pragma: n
 
 @njit(cache=True, inline="always")
 def _paper_step(h, tam, C, T, T1, ins, fac, ws, F, capdiag, heff, decay, ln, acc2,
-                de):  # pragma: no cover
+                de, refactor):  # pragma: no cover
     """One step of paper Eqs. (5)-(12) from ``T`` to ``T1``, ambient ``tam`` (step midpoint).
 
     The ambient links are integrated exponentially; their heat ``Q_amb,e`` is booked in
-    ``de[1]``. ``de`` and the return as for TR-BDF2.
+    ``de[1]``. ``de``, ``refactor`` and the return as for TR-BDF2 (the diagonal of
+    :func:`_paper_diagonal` is worked out in every step: the right-hand side needs it).
     """
     fx, src, q, la, lb, g, ff, ft, cd = ins
     n = T.shape[0]
@@ -385,7 +407,7 @@ def _paper_step(h, tam, C, T, T1, ins, fac, ws, F, capdiag, heff, decay, ln, acc
     _paper_diagonal(h, C, fx, la, lb, g, capdiag, heff, decay, ln)
     for i in range(n):
         rhs[i] = capdiag[i] * (decay[i] * (T[i] - tam) + tam)
-    bad = _assemble_factor_solve(capdiag, rhs, T1, T, tam, ins, fac, True, ws)
+    bad = _assemble_factor_solve(capdiag, rhs, T1, T, tam, ins, fac, True, ws, refactor)
     if bad >= 0:
         return bad
     _flux(F, T1, tam, fx, src, q, la, lb, g, ff, ft, cd, True, acc2)
@@ -400,18 +422,46 @@ def _paper_step(h, tam, C, T, T1, ins, fac, ws, F, capdiag, heff, decay, ln, acc
 
 
 @njit(cache=True, inline="always")
-def _row(x2, k):  # pragma: no cover - compiled
-    """Row ``k`` of a per-step input, or its only row when it is constant."""
-    return x2[k if x2.shape[0] > 1 else 0]
+def _row(x2, r):  # pragma: no cover - compiled
+    """Row ``r`` of a per-step input, or its only row when it is constant."""
+    return x2[r if x2.shape[0] > 1 else 0]
 
 
 @njit(cache=True, inline="always")
-def _step_sources(k, P2, c2, r2, X2, T, fx, q, src):  # pragma: no cover - compiled
-    """Prescribed mask ``fx`` (and temperatures in ``T``) and sources ``src + q T`` of step k."""
-    pk = _row(P2, k)
-    ck = _row(c2, k)
-    rk = _row(r2, k)
-    xk = _row(X2, k)
+def _factor_slot(key, h, k, reuse, slot_key, slot_h, slot_used):  # pragma: no cover
+    """Factor storage slot of solver step ``k`` with matrix key ``key`` and step size ``h``.
+
+    Returns ``(slot, refactor)``: the slot that holds the factor of (``key``, ``h``) with
+    ``refactor`` False, or (without ``reuse``, or when no slot holds it) the least recently
+    used slot, marked as holding it, with ``refactor`` True. ``slot_key``, ``slot_h`` and
+    ``slot_used`` (the last step that used each slot) are updated in place; ``key`` -1 marks
+    an empty slot.
+    """
+    s = -1
+    if reuse:
+        for j in range(slot_key.shape[0]):
+            if slot_key[j] == key and slot_h[j] == h:
+                s = j
+    refactor = s < 0
+    if refactor:
+        s = 0
+        for j in range(1, slot_key.shape[0]):
+            if slot_used[j] < slot_used[s]:
+                s = j
+        slot_key[s] = key
+        slot_h[s] = h
+    slot_used[s] = k
+    return s, refactor
+
+
+@njit(cache=True, inline="always")
+def _step_sources(r, P2, c2, r2, X2, T, fx, q, src):  # pragma: no cover - compiled
+    """Prescribed mask ``fx`` (and temperatures in ``T``) and sources ``src + q T`` of input
+    row ``r``."""
+    pk = _row(P2, r)
+    ck = _row(c2, r)
+    rk = _row(r2, r)
+    xk = _row(X2, r)
     for i in range(T.shape[0]):
         fx[i] = not np.isnan(xk[i])
         if fx[i]:
@@ -430,14 +480,29 @@ def _write_output(j, T, src, q, qa, T_out, P_out, QA_out):  # pragma: no cover -
 
 
 @njit(cache=True)
-def _transient_kernel(method, t, C, T0, la, lb, G2, ff, ft, CD2, P2, c2, r2, X2, TA,
+def _transient_kernel(method, t, C, T0, la, lb, G2, ff, ft, CD2, P2, c2, r2, X2, TA, sub,
                       perm, sptr, sidx, upd, dgo, lp, fp, bl, bf, fixed_ids, out_at,
-                      T_out, P_out, QA_out, peak, peak_t, energy, info):  # pragma: no cover
-    """The whole time loop of one method; fills the output arrays in place."""
+                      T_out, P_out, QA_out, peak, peak_t, energy, info,
+                      reuse):  # pragma: no cover
+    """The whole time loop of one method; fills the output arrays in place.
+
+    Solver step ``k`` takes row ``k // sub`` of the per-step inputs (``sub`` solver steps
+    per input step). With ``reuse`` a step whose matrix inputs (row and bitwise-equal step
+    size) are those of a kept factor skips assembly and factorisation (:func:`_factor_slot`;
+    bitwise the same result). ``info`` = (status, step, node of a bad pivot,
+    factorisations done).
+    """
     n = C.shape[0]
     fac = (perm, sptr, sidx, upd, dgo, lp, fp)
     bnd = (bl, bf, fixed_ids)
-    ws = (np.zeros(n + 2 * sptr[n]), np.empty(n), np.empty(n), np.empty(n))  # a, rhs, w, frc
+    fa = np.zeros((_FACTOR_SLOTS, n + 2 * sptr[n]))  # factor storage of the kept factors
+    slot_key = np.full(_FACTOR_SLOTS, -1, dtype=np.int64)
+    slot_h = np.zeros(_FACTOR_SLOTS)
+    slot_used = np.full(_FACTOR_SLOTS, -1, dtype=np.int64)
+    rhs, w, frc = np.empty(n), np.empty(n), np.empty(n)
+    # the matrix changes with the row only if one of its inputs varies per step
+    varying = max(G2.shape[0], CD2.shape[0], P2.shape[0], c2.shape[0], X2.shape[0]) > 1
+    n_fact = 0
     T = T0.copy()
     T1, Tg, F, Fg = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
     src, q = np.empty(n), np.empty(n)
@@ -453,10 +518,16 @@ def _transient_kernel(method, t, C, T0, la, lb, G2, ff, ft, CD2, P2, c2, r2, X2,
     n_out = 0
     for k in range(t.shape[0] - 1):
         h = t[k + 1] - t[k]
-        _step_sources(k, P2, c2, r2, X2, T, fx, q, src)
-        g = _row(G2, k)
-        cd = _row(CD2, k)
+        r = k // sub
+        _step_sources(r, P2, c2, r2, X2, T, fx, q, src)
+        g = _row(G2, r)
+        cd = _row(CD2, r)
         ins = (fx, src, q, la, lb, g, ff, ft, cd)
+        slot, refactor = _factor_slot(r if varying else 0, h, k, reuse, slot_key, slot_h,
+                                      slot_used)
+        if refactor:
+            n_fact += 1
+        ws = (fa[slot], rhs, w, frc)  # a, rhs, w, frc
         ta0 = TA[k]
         ta1 = TA[k + 1]
         if k == 0:  # first output: state at t0 with the inputs of step 0
@@ -468,18 +539,20 @@ def _transient_kernel(method, t, C, T0, la, lb, G2, ff, ft, CD2, P2, c2, r2, X2,
             n_out = 1
         if method == 0:  # TR-BDF2
             ta_end = ta1
-            bad = _trbdf2_step(h, ta0, ta1, C, T, T1, ins, fac, bnd, ws, F, Tg, capdiag, acc, de)
+            bad = _trbdf2_step(h, ta0, ta1, C, T, T1, ins, fac, bnd, ws, F, Tg, capdiag, acc, de,
+                               refactor)
         elif method == 1:  # backward Euler
             ta_end = ta1
-            bad = _euler_step(h, ta1, C, T, T1, ins, fac, bnd, ws, capdiag, acc2, de)
+            bad = _euler_step(h, ta1, C, T, T1, ins, fac, bnd, ws, capdiag, acc2, de, refactor)
         else:  # paper Eqs. 5-12
             ta_end = 0.5 * (ta0 + ta1)
             bad = _paper_step(h, ta_end, C, T, T1, ins, fac, ws, F, capdiag, heff, decay, ln,
-                              acc2, de)
+                              acc2, de, refactor)
         if bad >= 0:
             info[0] = _BAD_PIVOT
             info[1] = k
             info[2] = perm[bad]
+            info[3] = n_fact
             return
         e_loss += de[0]
         e_amb += de[1]
@@ -503,3 +576,4 @@ def _transient_kernel(method, t, C, T0, la, lb, G2, ff, ft, CD2, P2, c2, r2, X2,
     energy[2] = e_amb
     energy[3] = e_fix
     info[0] = _OK
+    info[3] = n_fact

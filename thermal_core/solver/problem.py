@@ -5,6 +5,10 @@ the time grid (method paper Eqs. 2-4 and 8); :func:`make_problem` builds one wit
 and :func:`time_grid` gives a uniform grid. Every field is validated at construction and a
 bad value raises :class:`~thermal_core.errors.InputError` naming the field, the value and
 what is allowed.
+
+Per-step inputs have one row per *input step*; an input step spans ``substeps`` solver steps
+of the time grid (default 1: one row per solver step), so that a load step split into
+solver substeps carries its inputs once instead of repeated for every substep.
 """
 
 from __future__ import annotations
@@ -48,14 +52,16 @@ def _where(name: str, idx: tuple[int, ...], per: str) -> str:
     return f"{name}[{idx[0]}]"
 
 
-def _float_array(name: str, value, shapes: Sequence[tuple[int, ...]], per: str) -> np.ndarray:
+def _float_array(name: str, value, shapes: Sequence[tuple[int, ...]], per: str,
+                 note: str = "") -> np.ndarray:
+    """``value`` as a float array of one of ``shapes``; ``note`` explains the row count."""
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
         raise _fail(name, type(value).__name__, "must be numeric") from None
     if arr.shape not in shapes:
         allowed = " or ".join(str(s) for s in shapes)
-        raise _fail(f"{name}.shape", arr.shape, f"must be {allowed} ({per}s)")
+        raise _fail(f"{name}.shape", arr.shape, f"must be {allowed} ({per}s{note})")
     return arr
 
 
@@ -75,8 +81,34 @@ def _index_array(name: str, value, n: int) -> np.ndarray:
     return arr
 
 
+def _values_ok(arr: np.ndarray, *, nonneg: bool, allow_nan: bool, temperature: bool) -> bool:
+    """Whether ``arr`` certainly passes :func:`_check_values`, from its minimum and maximum.
+
+    Two reductions without temporary arrays instead of a mask per condition; a NaN makes
+    ``min``/``max`` NaN and the answer False (``fmin``/``fmax`` skip NaN where it is allowed),
+    and then :func:`_check_values` looks for the first bad entry.
+    """
+    if arr.size == 0:
+        return True
+    if allow_nan:
+        lo, hi = np.fmin.reduce(arr, axis=None), np.fmax.reduce(arr, axis=None)
+        if np.isnan(lo):  # all NaN
+            return True
+    else:
+        lo, hi = arr.min(), arr.max()
+    if not hi < math.inf:
+        return False
+    if temperature:
+        return bool(lo > _ABS_ZERO_C)
+    return bool(lo >= 0.0) if nonneg else bool(lo > -math.inf)
+
+
 def _check_values(name: str, arr: np.ndarray, per: str, *, nonneg: bool = False,
                   allow_nan: bool = False, temperature: bool = False) -> None:
+    """Raise an InputError naming the first entry that is not finite (NaN allowed with
+    ``allow_nan``), negative (``nonneg``) or at or below absolute zero (``temperature``)."""
+    if _values_ok(arr, nonneg=nonneg, allow_nan=allow_nan, temperature=temperature):
+        return
     if temperature:
         with np.errstate(invalid="ignore"):
             cold = arr <= _ABS_ZERO_C
@@ -131,8 +163,9 @@ def _check_time(value) -> np.ndarray:
 
 
 def _check_edges(kind: str, keys: tuple[str, str, str], ends_a, ends_b, values, n: int,
-                 steps: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """End indices and values of the links or flows (``kind``), named by ``keys``."""
+                 rows: int, note: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """End indices and values of the links or flows (``kind``), named by ``keys``; per-step
+    values have ``rows`` rows (``note`` explains the count in the error)."""
     ka, kb, kv = keys
     a = _index_array(ka, ends_a, n)
     b = _index_array(kb, ends_b, n)
@@ -147,7 +180,7 @@ def _check_edges(kind: str, keys: tuple[str, str, str], ends_a, ends_b, values, 
     v = values
     if np.ndim(v) == 0:
         v = np.full(m, v, dtype=float)
-    v = _float_array(kv, v, [(m,), (steps, m)], kind)
+    v = _float_array(kv, v, [(m,), (rows, m)], kind, note)
     _check_values(kv, v, kind, nonneg=True)
     return a, b, v
 
@@ -164,6 +197,22 @@ def _check_ambient(amb, steps: int) -> float | np.ndarray:
     arr = _float_array("ambient_C", amb, [(steps + 1,)], "point")
     _check_values("ambient_C", arr, "point", temperature=True)
     return arr
+
+
+def _check_substeps(value, steps: int) -> int:
+    """Solver steps per input row: an integer >= 1 that divides the number of steps."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
+        raise _fail("substeps", value, "must be an integer >= 1")
+    if steps % int(value):
+        raise _fail("substeps", int(value), f"must divide the number of time steps ({steps})")
+    return int(value)
+
+
+def _rows_note(rows: int, steps: int, substeps: int) -> str:
+    """How the row count of a per-step input follows from the grid (empty for one substep)."""
+    if substeps == 1:
+        return ""
+    return f"; {rows} input steps = {steps} time steps / substeps {substeps}"
 
 
 @dataclass(frozen=True, eq=False)
@@ -183,24 +232,30 @@ class NetworkProblem:
         Initial temperatures [C] (prescribed nodes start at their step-0 value).
     link_a, link_b : ndarray (m,) of int
         End nodes of the undirected conductances, ``-1`` = ambient.
-    conductance_W_per_K : ndarray (m,) or (steps, m)
-        Conductance of each link [W/K], >= 0, constant or per step (paper Eq. 2).
+    conductance_W_per_K : ndarray (m,) or (rows, m)
+        Conductance of each link [W/K], >= 0, constant or per input step (paper Eq. 2);
+        ``rows = steps / substeps``.
     flow_from, flow_to : ndarray (k,) of int
         Directed capacity flows, ``-1`` = ambient; node ``to`` receives
         ``Cdot (T_from - T_to)`` (paper Eq. 8).
-    capacity_flow_W_per_K : ndarray (k,) or (steps, k)
+    capacity_flow_W_per_K : ndarray (k,) or (rows, k)
         Capacity flow rate ``m_dot c_p`` of each flow [W/K], >= 0.
-    power_W : ndarray (n,) or (steps, n)
+    power_W : ndarray (n,) or (rows, n)
         Heat source of each node at its reference temperature [W], piecewise constant.
-    power_temp_coeff_per_K : ndarray (n,) or (steps, n)
+    power_temp_coeff_per_K : ndarray (n,) or (rows, n)
         Temperature coefficient ``c`` [1/K]: ``P = power_W (1 + c (T - power_ref_C))``,
         treated implicitly.
-    power_ref_C : ndarray (n,) or (steps, n)
+    power_ref_C : ndarray (n,) or (rows, n)
         Reference temperature of the temperature coefficient [C].
-    fixed_C : ndarray (n,) or (steps, n)
+    fixed_C : ndarray (n,) or (rows, n)
         Prescribed temperature [C]; NaN marks a free node.
     ambient_C : float or ndarray (steps+1,)
         Ambient temperature at the grid points [C], linear in between.
+    substeps : int
+        Solver steps per input step (default 1), a divisor of ``steps``: solver step ``k``
+        uses row ``k // substeps`` of every per-step input, so the per-step arrays have
+        ``rows = steps / substeps`` rows (a load step split into equal solver substeps
+        carries its inputs once).
 
     Notes
     -----
@@ -224,6 +279,7 @@ class NetworkProblem:
     power_ref_C: np.ndarray
     fixed_C: np.ndarray
     ambient_C: float | np.ndarray
+    substeps: int = 1
 
     def __post_init__(self):
         set_ = object.__setattr__
@@ -234,12 +290,16 @@ class NetworkProblem:
         t = _check_time(self.time_s)
         set_(self, "time_s", t)
         steps = t.size - 1
-        node_shapes = [(n,), (steps, n)]
+        sub = _check_substeps(self.substeps, steps)
+        set_(self, "substeps", sub)
+        rows = steps // sub
+        note = _rows_note(rows, steps, sub)
+        node_shapes = [(n,), (rows, n)]
 
         def per_node(name, value, **kw):
             if np.ndim(value) == 0:
                 value = np.full(n, value, dtype=float)
-            arr = _float_array(name, value, node_shapes, "node")
+            arr = _float_array(name, value, node_shapes, "node", note)
             _check_values(name, arr, "node", **kw)
             return arr
 
@@ -271,7 +331,7 @@ class NetworkProblem:
             "flow": ("flow_from", "flow_to", "capacity_flow_W_per_K"),
         }.items():
             a, b, v = _check_edges(kind, (ka, kb, kv), getattr(self, ka), getattr(self, kb),
-                                   getattr(self, kv), n, steps)
+                                   getattr(self, kv), n, rows, note)
             set_(self, ka, a)
             set_(self, kb, b)
             set_(self, kv, v)
@@ -286,8 +346,17 @@ class NetworkProblem:
 
     @property
     def steps(self) -> int:
-        """Number of time steps."""
+        """Number of time steps (solver steps)."""
         return self.time_s.size - 1
+
+    @property
+    def input_steps(self) -> int:
+        """Number of input steps, the rows of a per-step input: ``steps / substeps``."""
+        return self.steps // self.substeps
+
+    def input_row(self, step: int) -> int:
+        """Row of the per-step inputs used by solver step ``step``: ``step // substeps``."""
+        return step // self.substeps
 
     def index(self, name: str) -> int:
         """Index of node ``name`` (``-1`` for ``"ambient"``)."""
@@ -383,6 +452,7 @@ def make_problem(
     power_ref_C=0.0,
     fixed_C=None,
     ambient_C=20.0,
+    substeps: int = 1,
 ) -> NetworkProblem:
     """Build and validate a :class:`NetworkProblem` with defaults.
 
@@ -398,19 +468,21 @@ def make_problem(
         Initial temperatures [C]; default the ambient at ``time_s[0]``.
     link_a, link_b : sequence of int or str
         Link ends as indices (``-1`` = ambient) or node names (``"ambient"``).
-    conductance_W_per_K : float or array (m,) or (steps, m)
-        Link conductances [W/K].
+    conductance_W_per_K : float or array (m,) or (rows, m)
+        Link conductances [W/K], constant or per input step (``rows = steps / substeps``).
     flow_from, flow_to : sequence of int or str
         Capacity flow ends, as for links.
-    capacity_flow_W_per_K : float or array (k,) or (steps, k)
+    capacity_flow_W_per_K : float or array (k,) or (rows, k)
         Capacity flow rates [W/K].
-    power_W, power_temp_coeff_per_K, power_ref_C : float or array (n,) or (steps, n)
+    power_W, power_temp_coeff_per_K, power_ref_C : float or array (n,) or (rows, n)
         Sources [W], their temperature coefficients [1/K] and reference temperatures [C];
         default no source, no coefficient.
-    fixed_C : float or array (n,) or (steps, n), optional
+    fixed_C : float or array (n,) or (rows, n), optional
         Prescribed temperatures [C], NaN = free; default all nodes free.
     ambient_C : float or array (steps+1,)
         Ambient temperature [C], default 20.
+    substeps : int
+        Solver steps per input step (default 1), see :class:`NetworkProblem`.
 
     Returns
     -------
@@ -434,6 +506,6 @@ def make_problem(
         flow_from=ff, flow_to=ft,
         capacity_flow_W_per_K=_per_edge(capacity_flow_W_per_K, ff.size),
         power_W=power_W, power_temp_coeff_per_K=power_temp_coeff_per_K,
-        power_ref_C=power_ref_C, fixed_C=fixed_C, ambient_C=ambient_C,
+        power_ref_C=power_ref_C, fixed_C=fixed_C, ambient_C=ambient_C, substeps=substeps,
     )
 

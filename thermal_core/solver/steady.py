@@ -31,8 +31,10 @@ def _step_inputs(pb: NetworkProblem, step: int):
             or not 0 <= step < pb.steps:
         raise _fail("step", step, f"must be an integer in [0, {pb.steps - 1}]")
 
+    r = pb.input_row(step)
+
     def row(x):
-        return np.asarray(x[step] if np.ndim(x) == 2 else x, dtype=float)
+        return np.asarray(x[r] if np.ndim(x) == 2 else x, dtype=float)
 
     amb = pb.ambient_at_points()
     return dict(

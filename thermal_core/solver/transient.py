@@ -70,6 +70,10 @@ class TransientResult:
         Highest temperature of each node over every grid point [C] and when [s].
     steps : int
         Number of time steps taken.
+    factorisations : int
+        LU factorisations done; a step with the input row and the bitwise-equal step size
+        of a kept factor reuses it (:mod:`thermal_core.solver.kernels`), so this is at most
+        ``steps``.
     """
 
     time_s: np.ndarray
@@ -86,6 +90,7 @@ class TransientResult:
     peak_C: np.ndarray = field(repr=False)
     peak_time_s: np.ndarray = field(repr=False)
     steps: int = 0
+    factorisations: int = 0
 
     @property
     def relative_residual(self) -> float:
@@ -224,8 +229,8 @@ def _feedback_nodes(pb: NetworkProblem) -> dict[int, str]:
     """Nodes whose power rises with their temperature by more than their links carry away.
 
     ``P (1 + c (T - T_ref))`` adds ``P c`` [W/K] of positive feedback; where it exceeds the
-    sum of the node's conductances in some step, the node can run away (the description
-    names the largest excess).
+    sum of the node's conductances in some input step (a row of the per-step inputs), the
+    node can run away (the description names the largest excess).
     """
     pc = np.atleast_2d(pb.power_W * pb.power_temp_coeff_per_K)
     if not np.any(pc > 0):
@@ -263,7 +268,10 @@ def _check_range(pb: NetworkProblem, T_out, peak, out_at) -> None:
         raise
 
 
-def _run(net: CompiledNetwork, pb: NetworkProblem, method: str, every: int) -> TransientResult:
+def _run(net: CompiledNetwork, pb: NetworkProblem, method: str, every: int,
+         reuse: bool = True) -> TransientResult:
+    """The compiled time loop on ``pb``; ``reuse=False`` factorises in every step (the
+    reference the factor reuse is checked against)."""
     n = pb.n_nodes
     steps = pb.steps
     out_at = _output_steps(steps, every)
@@ -274,7 +282,7 @@ def _run(net: CompiledNetwork, pb: NetworkProblem, method: str, every: int) -> T
     peak = np.empty(n)
     peak_t = np.empty(n)
     energy = np.zeros(4)
-    info = np.zeros(3, dtype=np.int64)
+    info = np.zeros(4, dtype=np.int64)
     T0 = np.ascontiguousarray(pb.initial_C, dtype=np.float64)
     ever_fixed = np.any(~np.isnan(np.atleast_2d(pb.fixed_C)), axis=0)
     fixed_ids = np.flatnonzero(ever_fixed).astype(np.int64)
@@ -286,10 +294,10 @@ def _run(net: CompiledNetwork, pb: NetworkProblem, method: str, every: int) -> T
         np.ascontiguousarray(pb.capacity_J_per_K, dtype=np.float64), T0,
         pb.link_a, pb.link_b, _rows(pb.conductance_W_per_K), pb.flow_from, pb.flow_to,
         _rows(pb.capacity_flow_W_per_K), _rows(pb.power_W), _rows(pb.power_temp_coeff_per_K),
-        _rows(pb.power_ref_C), _rows(pb.fixed_C), pb.ambient_at_points(),
+        _rows(pb.power_ref_C), _rows(pb.fixed_C), pb.ambient_at_points(), int(pb.substeps),
         net._perm, net._sptr, net._sidx, net._upd, net._dgo, net._lp, net._fp, bl, bf, fixed_ids,
         out_at,
-        T_out, P_out, QA_out, peak, peak_t, energy, info,
+        T_out, P_out, QA_out, peak, peak_t, energy, info, bool(reuse),
     )
     if info[0] == _BAD_PIVOT:
         k, node = int(info[1]), int(info[2])
@@ -315,6 +323,7 @@ def _run(net: CompiledNetwork, pb: NetworkProblem, method: str, every: int) -> T
         peak_C=peak,
         peak_time_s=peak_t,
         steps=steps,
+        factorisations=int(info[3]),
     )
 
 
