@@ -24,8 +24,10 @@ Every function is compiled with ``@njit(cache=True)``; the helpers of the time l
 per-step inputs travel as the tuple ``ins = (fx, src, q, la, lb, g, ff, ft, cd)``
 (prescribed mask, source at 0 C and its
 temperature slope, link ends and conductances, flow ends and capacity flows), the factor
-structure as ``fac = (perm, sptr, sidx, upd, dgo, lp, fp)``, the solve scratch as
-``ws = (a, rhs, w, frc)``.
+structure as ``fac = (perm, sptr, sidx, upd, dgo, lp, fp)``, the boundary edges as
+``bnd = (bl, bf, bs, fixed_ids)`` (links with an ambient or possibly prescribed end, flows
+into and out of the ambient or a possibly prescribed node, the possibly prescribed nodes),
+the solve scratch as ``ws = (a, rhs, w, frc)``.
 
 References
 ----------
@@ -149,12 +151,17 @@ def _assemble(a, capdiag, fx, q, la, lb, g, ff, ft, cd, dgo, lp, fp, skip_amb):
 
 
 @njit(cache=True)
-def _forcing(out, T, ta, fx, src, la, lb, g, ff, ft, cd, skip_amb):
-    """Right-hand side part independent of the free temperatures: sources and couplings."""
+def _forcing(out, T, ta, fx, src, la, lb, g, ff, ft, cd, bl, bs, skip_amb):
+    """Right-hand side part independent of the free temperatures: sources and couplings.
+
+    Only the links ``bl`` with an ambient or a possibly prescribed end and the flows ``bs``
+    from the ambient or a possibly prescribed node can couple a free node to a known
+    temperature; they are visited in link and flow order (the others add nothing).
+    """
     n = out.shape[0]
     for i in range(n):
         out[i] = T[i] if fx[i] else src[i]
-    for e in range(la.shape[0]):
+    for e in bl:
         for end in range(2):  # free end i, other end j: a then b, b then a
             i = la[e] if end == 0 else lb[e]
             j = lb[e] if end == 0 else la[e]
@@ -164,7 +171,7 @@ def _forcing(out, T, ta, fx, src, la, lb, g, ff, ft, cd, skip_amb):
                         out[i] += g[e] * ta
                 elif fx[j]:
                     out[i] += g[e] * T[j]
-    for e in range(ff.shape[0]):
+    for e in bs:
         t = ft[e]
         s = ff[e]
         if t >= 0 and not fx[t]:
@@ -267,7 +274,7 @@ def _energy_terms(T, ta, fx, src, q, la, lb, g, ff, ft, cd, bl, bf, fixed_ids, a
 
 
 @njit(cache=True, inline="always")
-def _forcing_solve(rhs, x, T, ta, ins, fac, skip_amb, ws):  # pragma: no cover - compiled
+def _forcing_solve(rhs, x, T, ta, ins, fac, bnd, skip_amb, ws):  # pragma: no cover
     """Complete ``rhs`` with the forcing at ambient ``ta`` and solve ``a x = rhs``.
 
     On entry ``rhs`` holds the state terms of the free rows (capacity term, explicit flux);
@@ -278,14 +285,14 @@ def _forcing_solve(rhs, x, T, ta, ins, fac, skip_amb, ws):  # pragma: no cover -
     perm, sptr, sidx = fac[0], fac[1], fac[2]
     a, _rhs, w, frc = ws
     n = rhs.shape[0]
-    _forcing(frc, T, ta, fx, src, la, lb, g, ff, ft, cd, skip_amb)
+    _forcing(frc, T, ta, fx, src, la, lb, g, ff, ft, cd, bnd[0], bnd[2], skip_amb)
     for i in range(n):
         rhs[i] = frc[i] if fx[i] else rhs[i] + frc[i]
     _lu_solve(a, n, sptr, sidx, perm, rhs, x, w)
 
 
 @njit(cache=True, inline="always")
-def _assemble_factor_solve(capdiag, rhs, x, T, ta, ins, fac, skip_amb, ws,
+def _assemble_factor_solve(capdiag, rhs, x, T, ta, ins, fac, bnd, skip_amb, ws,
                            refactor):  # pragma: no cover
     """Assemble ``diag(capdiag) + K``, factorise it in ``ws[0]`` and solve for ``x``.
 
@@ -302,7 +309,7 @@ def _assemble_factor_solve(capdiag, rhs, x, T, ta, ins, fac, skip_amb, ws,
         bad = _lu_factor(a, capdiag.shape[0], sptr, upd)
         if bad >= 0:
             return bad
-    _forcing_solve(rhs, x, T, ta, ins, fac, skip_amb, ws)
+    _forcing_solve(rhs, x, T, ta, ins, fac, bnd, skip_amb, ws)
     return -1
 
 
@@ -318,7 +325,7 @@ def _trbdf2_step(h, ta0, ta1, C, T, T1, ins, fac, bnd, ws, F, Tg, capdiag, acc,
     pivot.
     """
     fx, src, q, la, lb, g, ff, ft, cd = ins
-    bl, bf, fixed_ids = bnd
+    bl, bf, _bs, fixed_ids = bnd
     acc0, acc1, acc2 = acc
     n = T.shape[0]
     rhs = ws[1]
@@ -329,13 +336,13 @@ def _trbdf2_step(h, ta0, ta1, C, T, T1, ins, fac, bnd, ws, F, Tg, capdiag, acc,
     _flux(F, T, ta0, fx, src, q, la, lb, g, ff, ft, cd, False, acc0)
     for i in range(n):
         rhs[i] = capdiag[i] * T[i] + F[i]
-    bad = _assemble_factor_solve(capdiag, rhs, Tg, T, tag, ins, fac, False, ws, refactor)
+    bad = _assemble_factor_solve(capdiag, rhs, Tg, T, tag, ins, fac, bnd, False, ws, refactor)
     if bad >= 0:
         return bad
     _energy_terms(Tg, tag, fx, src, q, la, lb, g, ff, ft, cd, bl, bf, fixed_ids, acc1)
     for i in range(n):
         rhs[i] = capdiag[i] * (T[i] + _TR_A * (Tg[i] - T[i]))
-    _forcing_solve(rhs, T1, T, ta1, ins, fac, False, ws)
+    _forcing_solve(rhs, T1, T, ta1, ins, fac, bnd, False, ws)
     _energy_terms(T1, ta1, fx, src, q, la, lb, g, ff, ft, cd, bl, bf, fixed_ids, acc2)
     for j in range(3):
         de[j] = h * (_TR_W01 * (acc0[j] + acc1[j]) + _TR_D * acc2[j])
@@ -348,14 +355,14 @@ def _euler_step(h, ta1, C, T, T1, ins, fac, bnd, ws, capdiag, acc2, de,
     """One backward Euler step from ``T`` to ``T1``; ``de``, ``refactor`` and the return as
     for TR-BDF2."""
     fx, src, q, la, lb, g, ff, ft, cd = ins
-    bl, bf, fixed_ids = bnd
+    bl, bf, _bs, fixed_ids = bnd
     n = T.shape[0]
     rhs = ws[1]
     for i in range(n):
         capdiag[i] = 0.0 if fx[i] else C[i] / h
     for i in range(n):
         rhs[i] = capdiag[i] * T[i]
-    bad = _assemble_factor_solve(capdiag, rhs, T1, T, ta1, ins, fac, False, ws, refactor)
+    bad = _assemble_factor_solve(capdiag, rhs, T1, T, ta1, ins, fac, bnd, False, ws, refactor)
     if bad >= 0:
         return bad
     _energy_terms(T1, ta1, fx, src, q, la, lb, g, ff, ft, cd, bl, bf, fixed_ids, acc2)
@@ -393,7 +400,7 @@ def _paper_diagonal(h, C, fx, la, lb, g, capdiag, heff, decay, ln):  # pragma: n
 
 
 @njit(cache=True, inline="always")
-def _paper_step(h, tam, C, T, T1, ins, fac, ws, F, capdiag, heff, decay, ln, acc2,
+def _paper_step(h, tam, C, T, T1, ins, fac, bnd, ws, F, capdiag, heff, decay, ln, acc2,
                 de, refactor):  # pragma: no cover
     """One step of paper Eqs. (5)-(12) from ``T`` to ``T1``, ambient ``tam`` (step midpoint).
 
@@ -407,7 +414,7 @@ def _paper_step(h, tam, C, T, T1, ins, fac, ws, F, capdiag, heff, decay, ln, acc
     _paper_diagonal(h, C, fx, la, lb, g, capdiag, heff, decay, ln)
     for i in range(n):
         rhs[i] = capdiag[i] * (decay[i] * (T[i] - tam) + tam)
-    bad = _assemble_factor_solve(capdiag, rhs, T1, T, tam, ins, fac, True, ws, refactor)
+    bad = _assemble_factor_solve(capdiag, rhs, T1, T, tam, ins, fac, bnd, True, ws, refactor)
     if bad >= 0:
         return bad
     _flux(F, T1, tam, fx, src, q, la, lb, g, ff, ft, cd, True, acc2)
@@ -481,7 +488,7 @@ def _write_output(j, T, src, q, qa, T_out, P_out, QA_out):  # pragma: no cover -
 
 @njit(cache=True)
 def _transient_kernel(method, t, C, T0, la, lb, G2, ff, ft, CD2, P2, c2, r2, X2, TA, sub,
-                      perm, sptr, sidx, upd, dgo, lp, fp, bl, bf, fixed_ids, out_at,
+                      perm, sptr, sidx, upd, dgo, lp, fp, bl, bf, bs, fixed_ids, out_at,
                       T_out, P_out, QA_out, peak, peak_t, energy, info,
                       reuse):  # pragma: no cover
     """The whole time loop of one method; fills the output arrays in place.
@@ -494,7 +501,7 @@ def _transient_kernel(method, t, C, T0, la, lb, G2, ff, ft, CD2, P2, c2, r2, X2,
     """
     n = C.shape[0]
     fac = (perm, sptr, sidx, upd, dgo, lp, fp)
-    bnd = (bl, bf, fixed_ids)
+    bnd = (bl, bf, bs, fixed_ids)
     fa = np.zeros((_FACTOR_SLOTS, n + 2 * sptr[n]))  # factor storage of the kept factors
     slot_key = np.full(_FACTOR_SLOTS, -1, dtype=np.int64)
     slot_h = np.zeros(_FACTOR_SLOTS)
@@ -546,8 +553,8 @@ def _transient_kernel(method, t, C, T0, la, lb, G2, ff, ft, CD2, P2, c2, r2, X2,
             bad = _euler_step(h, ta1, C, T, T1, ins, fac, bnd, ws, capdiag, acc2, de, refactor)
         else:  # paper Eqs. 5-12
             ta_end = 0.5 * (ta0 + ta1)
-            bad = _paper_step(h, ta_end, C, T, T1, ins, fac, ws, F, capdiag, heff, decay, ln,
-                              acc2, de, refactor)
+            bad = _paper_step(h, ta_end, C, T, T1, ins, fac, bnd, ws, F, capdiag, heff, decay,
+                              ln, acc2, de, refactor)
         if bad >= 0:
             info[0] = _BAD_PIVOT
             info[1] = k

@@ -289,13 +289,15 @@ def _run(net: CompiledNetwork, pb: NetworkProblem, method: str, every: int,
     ext = np.append(ever_fixed, True)  # index -1 (ambient) -> True
     bl = np.flatnonzero(ext[pb.link_a] | ext[pb.link_b]).astype(np.int64)
     bf = np.flatnonzero(ext[pb.flow_to]).astype(np.int64)
+    bs = np.flatnonzero(ext[pb.flow_from]).astype(np.int64)
     _transient_kernel(
         METHODS[method].code, np.ascontiguousarray(pb.time_s),
         np.ascontiguousarray(pb.capacity_J_per_K, dtype=np.float64), T0,
         pb.link_a, pb.link_b, _rows(pb.conductance_W_per_K), pb.flow_from, pb.flow_to,
         _rows(pb.capacity_flow_W_per_K), _rows(pb.power_W), _rows(pb.power_temp_coeff_per_K),
         _rows(pb.power_ref_C), _rows(pb.fixed_C), pb.ambient_at_points(), int(pb.substeps),
-        net._perm, net._sptr, net._sidx, net._upd, net._dgo, net._lp, net._fp, bl, bf, fixed_ids,
+        net._perm, net._sptr, net._sidx, net._upd, net._dgo, net._lp, net._fp, bl, bf, bs,
+        fixed_ids,
         out_at,
         T_out, P_out, QA_out, peak, peak_t, energy, info, bool(reuse),
     )
