@@ -5,8 +5,9 @@ The matrix lives in the factor storage of :func:`~thermal_core.solver.ordering.f
 factorisation runs without pivoting: the matrix is a row diagonally dominant M-matrix
 (Plemmons 1977) unless a positive temperature coefficient of a loss outweighs the
 conductances around a node, which is returned as a bad pivot. Every step of every method
-assembles, factorises and solves through :func:`_assemble_factor_solve`; the second TR-BDF2
-stage reuses the factor through :func:`_forcing_solve`. :func:`_transient_kernel` is the
+solves through :func:`_assemble_factor_solve`, which assembles and factorises first unless
+the step reuses a kept factor (below); the second TR-BDF2 stage reuses the step's factor
+through :func:`_forcing_solve`. :func:`_transient_kernel` is the
 whole time loop of one method (see :mod:`thermal_core.solver` for the schemes).
 
 Factor reuse. The matrix of every method depends only on the step size ``h`` and the input
@@ -16,8 +17,9 @@ the ``paper`` diagonal also through ``h``). The time loop keeps the factors of t
 ``h`` are those of a kept factor solves with it instead of assembling and factorising
 again: the same operations on the same numbers give the same factor, so the result is
 bitwise that of refactorising. Two slots because a step of 1 s split into 3 substeps on
-the grid ``t_k + j/3`` has step sizes ``(a, b, a)`` in the last bit (1/3 of a power of two
-is not a multiple of the grid's spacing), so the third substep finds the first one's factor.
+the grid ``t_k + j/3`` (:func:`thermal_core.coupling.fine_grid`) has step sizes
+``(a, b, a)`` that differ in the last bit from ``t_k = 2 s`` on (a third of a power of two
+is no multiple of the grid's spacing), so the third substep finds the first one's factor.
 
 Every function is compiled with ``@njit(cache=True)``; the helpers of the time loop also with
 ``inline="always"``, so that the loop compiles to one function without per-step calls. The

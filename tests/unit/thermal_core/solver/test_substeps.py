@@ -24,7 +24,7 @@ from thermal_core.solver import (
     time_grid,
 )
 from thermal_core.solver.kernels import _FACTOR_SLOTS
-from thermal_core.solver.transient import _run
+from thermal_core.solver.transient import _feedback_nodes, _run
 
 _PER_STEP = ("conductance_W_per_K", "capacity_flow_W_per_K", "power_W",
              "power_temp_coeff_per_K", "power_ref_C", "fixed_C")
@@ -173,6 +173,18 @@ def test_bad_pivot_in_a_later_input_step_names_the_solver_step():
     for method in METHODS:
         with pytest.raises(InputError, match=r"step 6 \(t = 6\.0 s\), node 'w'.*runaway"):
             solve_transient(pb, method)
+
+
+def test_runaway_feedback_is_found_in_the_rows():
+    """The runaway wording of an out-of-range temperature looks at every input row."""
+    pb = _network(rows=10)
+    coeff = pb.power_temp_coeff_per_K.copy()
+    coeff[6, 0] = 0.5  # P c of the gear in input step 6 far above its conductances
+    pb = dataclasses.replace(pb, power_temp_coeff_per_K=coeff)
+    rows, rep = _split(pb, 3, repeat=False), _split(pb, 3, repeat=True)
+    found = _feedback_nodes(rows)
+    assert list(found) == [0] and found == _feedback_nodes(rep)
+    assert f"P c = {pb.power_W[6, 0] * 0.5:.4g} W/K" in found[0]
 
 
 def test_steady_inputs_of_a_solver_step_come_from_its_row():
