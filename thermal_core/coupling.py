@@ -45,7 +45,7 @@ import numpy as np
 
 from thermal_core.errors import InputError
 from thermal_core.solver import make_problem, solve_transient
-from thermal_core.state import LoadState, node_powers, operating_state
+from thermal_core.state import LoadState, node_powers_stacked, operating_state
 
 __all__ = ["COUPLINGS", "WINDOW_STEPS", "StepTerms", "step_terms", "step_problem",
            "predict_trajectory", "slice_load", "check_coupling"]
@@ -81,10 +81,18 @@ class StepTerms:
 
 def step_terms(model, ld: LoadState, T_ref: np.ndarray, amb: float,
                convection: str = "model") -> StepTerms:
-    """Conductances, flows, node powers and their temperature coefficients at ``T_ref``."""
-    st = operating_state(model, ld, T_ref, ambient_C=amb, convection=convection)
-    P = st.power_W
-    _, P1 = node_powers(model, ld, T_ref + 1.0)
+    """Conductances, flows, node powers and their temperature coefficients at ``T_ref``.
+
+    The node powers at ``T_ref`` (prescribed nodes at their values, as
+    :func:`~thermal_core.state.operating_state` takes them) and at ``T_ref + 1 K`` come from
+    one stacked evaluation (:func:`~thermal_core.state.node_powers_stacked`).
+    """
+    net = model.network
+    shape = (ld.steps.steps, net.n)
+    T0 = net.with_fixed(np.broadcast_to(np.asarray(T_ref, dtype=float), shape))
+    (res, P), (_, P1) = node_powers_stacked(model, ld, [T0, np.broadcast_to(T_ref + 1.0, shape)])
+    st = operating_state(model, ld, T_ref, ambient_C=amb, convection=convection,
+                         powers=(res, P))
     with np.errstate(divide="ignore", invalid="ignore"):
         coeff = np.where(P > 1e-12, (P1 - P) / P, 0.0)
     return StepTerms(T_ref, st, P, coeff)

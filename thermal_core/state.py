@@ -24,6 +24,7 @@ from thermal_core.oil_state import OilState, oil_state
 from thermal_core.properties.air import air_properties
 
 __all__ = ["LoadState", "OperatingState", "load_state", "operating_state", "node_powers",
+           "node_powers_stacked",
            "conductance_state", "air_speed", "vehicle_speed",
            "capacities", "oil_properties", "single_step", "CAPACITY_TEMPERATURE_K"]
 
@@ -95,18 +96,50 @@ def capacities(model, oil_volume_m3: np.ndarray,
 def node_powers(model, load: LoadState, T_C: np.ndarray):
     """Component losses at node temperatures ``T_C`` (steps, n) and their node powers [W]
     (with the drive unit's motor and inverter losses, :mod:`thermal_core.motor.model`)."""
+    ls = load.steps
+    return _node_powers(model, ls.input_speed_rad_s, ls.input_torque_Nm,
+                        load.oil.immersion_m, T_C)
+
+
+def node_powers_stacked(model, load: LoadState, T_fields) -> list:
+    """:func:`node_powers` at several node temperature fields, each (steps, n) [C], in one
+    evaluation: ``[(losses, P_nodes), ...]`` in the order of ``T_fields``.
+
+    The fields are stacked as rows of one batch (the load repeated for each) and the
+    results split back. Every step of the loss model, the allocation and the drive unit is
+    evaluated on its own row (no quantity mixes steps), so each part equals the
+    :func:`node_powers` of its field; one call instead of several saves the per-call cost
+    of the many small array operations (:func:`thermal_core.coupling.step_terms` evaluates
+    the temperatures and the temperatures + 1 K). A single step is evaluated field by field
+    (numpy's matrix-vector products of one row take another code path than those of
+    several rows).
+    """
+    steps = load.steps.steps
+    if len(T_fields) < 2 or steps < 2:
+        return [node_powers(model, load, T) for T in T_fields]
+    ls, k = load.steps, len(T_fields)
+    n = model.network.n
+    res, P = _node_powers(model, np.tile(ls.input_speed_rad_s, k),
+                          np.tile(ls.input_torque_Nm, k),
+                          np.tile(load.oil.immersion_m, (k, 1)),
+                          np.concatenate([np.broadcast_to(T, (steps, n)) for T in T_fields]))
+    return [(res.take_rows(slice(i * steps, (i + 1) * steps)), P[i * steps:(i + 1) * steps])
+            for i in range(k)]
+
+
+def _node_powers(model, omega_in, torque_in, immersion_m, T_C):
+    """Component losses and node powers [W] of the rows of the input speed and torque, the
+    immersion depths (rows, n_gears) and the node temperatures ``T_C`` (rows, n) [C]."""
     net, lm = model.network, model.loss_model
     T_K = T_C + _ZERO_C
-    ls = load.steps
-    res = lm.evaluate(ls.input_speed_rad_s, ls.input_torque_Nm, T_K[:, net.gear_oil_node],
-                      immersion_m=load.oil.immersion_m, T_bearing_K=T_K[:, net.bearing_node],
+    res = lm.evaluate(omega_in, torque_in, T_K[:, net.gear_oil_node],
+                      immersion_m=immersion_m, T_bearing_K=T_K[:, net.bearing_node],
                       T_seal_K=T_K[:, net.seal_node])
     names, P = model.allocator.allocate(res)
-    P_nodes = np.zeros((ls.steps, net.n))
+    P_nodes = np.zeros((T_C.shape[0], net.n))
     _add_columns(P_nodes, net.index_of(names), P)
     if model.drive_unit is not None:
-        _, names, P = model.drive_unit.node_powers(ls.input_speed_rad_s, ls.input_torque_Nm,
-                                                   T_C, net.index_of)
+        _, names, P = model.drive_unit.node_powers(omega_in, torque_in, T_C, net.index_of)
         _add_columns(P_nodes, net.index_of(names), P)
     return res, P_nodes
 
@@ -121,7 +154,7 @@ def _add_columns(out: np.ndarray, cols: np.ndarray, values: np.ndarray) -> None:
 
 
 def operating_state(model, load, T_C, *, ambient_C: float | None = None,
-                    convection: str = "model") -> OperatingState:
+                    convection: str = "model", powers=None) -> OperatingState:
     """Conductances, flows and node powers of every step at node temperatures ``T_C``.
 
     Parameters
@@ -138,6 +171,9 @@ def operating_state(model, load, T_C, *, ambient_C: float | None = None,
         convective coefficient at that end of its Table 1 band
         (:func:`thermal_core.network.bands.conductances_at_band_end`), for an uncertainty
         envelope.
+    powers : tuple, optional
+        ``(losses, P_nodes)`` of :func:`node_powers` at ``T_C`` (with the prescribed nodes at
+        their values) when already evaluated; default: evaluated here.
     """
     if isinstance(load, LoadSteps):
         load = load_state(model, load)
@@ -156,7 +192,7 @@ def operating_state(model, load, T_C, *, ambient_C: float | None = None,
     props = {k: getattr(cs, k) for k in ("rho_oil", "nu_oil", "k_oil", "cp_oil")}
     Cdot = capacity_flows(model.network, load.oil.alpha, props, cs.T_oil_K, load.omega,
                           mist=cs.mist)
-    res, P = node_powers(model, load, T_C)
+    res, P = node_powers(model, load, T_C) if powers is None else powers
     return OperatingState(load, T_C, G, Cdot, res, P)
 
 

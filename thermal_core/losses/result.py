@@ -106,6 +106,23 @@ class LossResult:
     def steps(self) -> int:
         return self.loss_W.shape[0]
 
+    def take_rows(self, rows: slice) -> LossResult:
+        """The result of the steps ``rows`` (every per-step array cut to them; views).
+
+        :func:`thermal_core.state.node_powers_stacked` evaluates several temperature fields
+        as one batch of stacked rows and splits the result back with it.
+        """
+        return LossResult(
+            components=self.components,
+            loss_W=self.loss_W[rows],
+            load_dependent_W=self.load_dependent_W[rows],
+            input_speed_rad_s=self.input_speed_rad_s[rows],
+            input_torque_Nm=self.input_torque_Nm[rows],
+            output_speed_rad_s=self.output_speed_rad_s[rows],
+            T_oil_K=self.T_oil_K[rows],
+            immersion_m=self.immersion_m[rows],
+        )
+
     def component(self, name: str) -> np.ndarray:
         """Loss of one component [W], shape (steps,)."""
         try:
