@@ -96,9 +96,10 @@ def capacities(model, oil_volume_m3: np.ndarray,
 def node_powers(model, load: LoadState, T_C: np.ndarray):
     """Component losses at node temperatures ``T_C`` (steps, n) and their node powers [W]
     (with the drive unit's motor and inverter losses, :mod:`thermal_core.motor.model`)."""
-    ls = load.steps
-    return _node_powers(model, ls.input_speed_rad_s, ls.input_torque_Nm,
-                        load.oil.immersion_m, T_C)
+    ls, net = load.steps, model.network
+    return _node_powers(model, ls.input_speed_rad_s, ls.input_torque_Nm, load.oil.immersion_m,
+                        *(T_C[:, c] for c in (net.gear_oil_node, net.bearing_node,
+                                              net.seal_node)), T_C)
 
 
 def node_powers_stacked(model, load: LoadState, T_fields) -> list:
@@ -117,26 +118,30 @@ def node_powers_stacked(model, load: LoadState, T_fields) -> list:
     steps = load.steps.steps
     if len(T_fields) < 2 or steps < 2:
         return [node_powers(model, load, T) for T in T_fields]
-    ls, k = load.steps, len(T_fields)
-    n = model.network.n
+    ls, net, k = load.steps, model.network, len(T_fields)
+    T_fields = [np.broadcast_to(T, (steps, net.n)) for T in T_fields]
+    # only the node columns the losses read are stacked (the whole field for a drive unit)
+    T_el = [np.concatenate([T[:, c] for T in T_fields])
+            for c in (net.gear_oil_node, net.bearing_node, net.seal_node)]
+    T_all = np.concatenate(T_fields) if model.drive_unit is not None else None
     res, P = _node_powers(model, np.tile(ls.input_speed_rad_s, k),
                           np.tile(ls.input_torque_Nm, k),
-                          np.tile(load.oil.immersion_m, (k, 1)),
-                          np.concatenate([np.broadcast_to(T, (steps, n)) for T in T_fields]))
+                          np.tile(load.oil.immersion_m, (k, 1)), *T_el, T_all)
     return [(res.take_rows(slice(i * steps, (i + 1) * steps)), P[i * steps:(i + 1) * steps])
             for i in range(k)]
 
 
-def _node_powers(model, omega_in, torque_in, immersion_m, T_C):
+def _node_powers(model, omega_in, torque_in, immersion_m, T_gear_C, T_bearing_C, T_seal_C,
+                 T_C):
     """Component losses and node powers [W] of the rows of the input speed and torque, the
-    immersion depths (rows, n_gears) and the node temperatures ``T_C`` (rows, n) [C]."""
+    immersion depths (rows, n_gears), the temperatures of the gears' oil spaces, the
+    bearing and the seal nodes [C] and the node temperatures ``T_C`` (rows, n; read by the
+    drive unit only)."""
     net, lm = model.network, model.loss_model
-    T_K = T_C + _ZERO_C
-    res = lm.evaluate(omega_in, torque_in, T_K[:, net.gear_oil_node],
-                      immersion_m=immersion_m, T_bearing_K=T_K[:, net.bearing_node],
-                      T_seal_K=T_K[:, net.seal_node])
+    res = lm.evaluate(omega_in, torque_in, T_gear_C + _ZERO_C, immersion_m=immersion_m,
+                      T_bearing_K=T_bearing_C + _ZERO_C, T_seal_K=T_seal_C + _ZERO_C)
     names, P = model.allocator.allocate(res)
-    P_nodes = np.zeros((T_C.shape[0], net.n))
+    P_nodes = np.zeros((len(omega_in), net.n))
     _add_columns(P_nodes, net.index_of(names), P)
     if model.drive_unit is not None:
         _, names, P = model.drive_unit.node_powers(omega_in, torque_in, T_C, net.index_of)

@@ -71,7 +71,8 @@ from typing import Any
 import numpy as np
 
 from thermal_core.errors import ConfigError, InputError
-from thermal_core.losses.bearings import BEARING_MODELS
+from thermal_core.losses.batch import BearingPasses, ShaftLoads, skf2004_group_constants
+from thermal_core.losses.bearings import BEARING_MODELS, bearing_torque_skf2004
 from thermal_core.losses.churning import CHURNING_MODELS, WINDAGE_MODELS
 from thermal_core.losses.elements import (
     TAPERED_ROLLER_Y_DEFAULT,
@@ -141,6 +142,12 @@ class LossModel:
         Extra keyword arguments of the bearing model (e.g. ``V_M`` of the SKF drag term,
         ``lubrication`` of Palmgren). Assumption by default: SKF drag term off (V_M = 0,
         bearings not submerged); mu_EHL 0.04 for ball bearings with synthetic base oils.
+    compiled : bool
+        Evaluate the bearing loads and the SKF 2004 bearing moments of the load passes with
+        the compiled kernels of :mod:`thermal_core.losses.kernels`, computing what does not
+        change between the passes once (:mod:`thermal_core.losses.batch`; default); False:
+        the numpy reference functions. The numbers are the same (see
+        :mod:`thermal_core.losses.kernels`).
 
     Notes
     -----
@@ -162,6 +169,7 @@ class LossModel:
         sump_volume_m3: float | None = None,
         windage_dip_factor: float = WINDAGE_DIP_FACTOR_OUT_OF_BATH,
         bearing_options: Mapping[str, Any] | None = None,
+        compiled: bool = True,
     ):
         if int(load_passes) != load_passes or load_passes < 1:
             raise InputError(f"load_passes = {load_passes}: must be an integer >= 1")
@@ -169,6 +177,7 @@ class LossModel:
         cfg = gearbox.config
         self.config = cfg
         self.load_passes = int(load_passes)
+        self.compiled = bool(compiled)
         self.lubricant = cfg.lubricant
         self.windage_dip_factor = float(windage_dip_factor)
         self.sump_volume_m3 = float(cfg.oil_volume if sump_volume_m3 is None else sump_volume_m3)
@@ -242,6 +251,10 @@ class LossModel:
         self._bearing_groups = bearing_groups(
             cfg.bearings, self.bearing_model_name, self.lubricant.base_oil, options
         )
+        self._skf_constants = (
+            [skf2004_group_constants(g[0], *g[2:7], g[7]) for g in self._bearing_groups]
+            if self.compiled and self._bearing_model is bearing_torque_skf2004 else None
+        )
 
     def _shaft_oil_weights(self, elements) -> np.ndarray:
         """(n_gears, n_elements) weights: mean oil temperature of the gears on each element's
@@ -259,6 +272,13 @@ class LossModel:
 
     def _build_shaft_statics(self, gearbox) -> None:
         self._shafts, self._points = build_shaft_statics(gearbox, self._stages)
+        self._shaft_loads = None
+        if self.compiled:
+            try:
+                self._shaft_loads = ShaftLoads(self._shafts, self._points,
+                                               len(self.bearing_names))
+            except ConfigError:  # the reference raises it when evaluated
+                pass
 
     # ------------------------------------------------------------------ inputs
     def immersion_array(self, immersion_m: Any, steps: int) -> np.ndarray:
@@ -360,6 +380,10 @@ class LossModel:
         nu_b = lub.nu_m2_s(T_b)
         w_b = w_in[:, None] * self._b_sf
         P_in = t_in * w_in
+        passes = None
+        if self.compiled and self.bearing_names:  # what no pass changes, once
+            passes = BearingPasses(self._bearing_groups, self._bearing_model,
+                                   self._skf_constants, w_b, nu_b)
         for k_pass in range(self.load_passes):
             prev = loss.copy() if k_pass else None  # pass 1: lossless torques
             T_near = stage_torques(self._stages, P_in, t_in, w_in, prev)
@@ -368,11 +392,17 @@ class LossModel:
                 loss[:, s.comp] = P
                 load[:, s.comp] = P
             if self.bearing_names:
-                n_b = len(self.bearing_names)
-                Fr, Fa = bearing_loads(self._shafts, self._points, T_near, steps, n_b)
-                P_tot, P_load = bearing_powers(
-                    self._bearing_groups, self._bearing_model, Fr, Fa, w_b, nu_b
-                )
+                if self._shaft_loads is not None:
+                    Fr, Fa = self._shaft_loads(T_near, steps)
+                else:
+                    n_b = len(self.bearing_names)
+                    Fr, Fa = bearing_loads(self._shafts, self._points, T_near, steps, n_b)
+                if passes is not None:
+                    P_tot, P_load = passes.powers(Fr, Fa)
+                else:
+                    P_tot, P_load = bearing_powers(
+                        self._bearing_groups, self._bearing_model, Fr, Fa, w_b, nu_b
+                    )
                 loss[:, self._cols["bearing"]] = P_tot
                 load[:, self._cols["bearing"]] = P_load
 

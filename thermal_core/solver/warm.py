@@ -10,7 +10,8 @@ compilation after an install or an edit of ``kernels.py`` about 8 s, so
 :func:`warm_kernels` runs a two-node problem through every method once: ``make install``
 calls it (``python -m thermal_core.solver.warm``) so that the cache exists before the first
 run, and every worker of the optimiser's process pool calls it at start
-(:mod:`optimizer.backends`), so that no design pays for it.
+(:mod:`optimizer.backends`), so that no design pays for it. It also loads the kernels of the
+loss model's load passes (:func:`thermal_core.losses.kernels.warm_loss_kernels`).
 
 The problem has the argument types of every simulation (float64 C-contiguous rows, int64
 index arrays), so the kernel is not compiled again for a real network.
@@ -31,6 +32,7 @@ def warm_kernels() -> dict:
     ``cache_misses`` > 0 means the machine code was compiled (and written to the cache)
     in this call; 0 with ``cache_hits`` > 0 means it was loaded from the cache.
     """
+    from thermal_core.losses.kernels import warm_loss_kernels
     from thermal_core.solver.kernels import _transient_kernel
     from thermal_core.solver.methods import METHODS
     from thermal_core.solver.problem import make_problem, time_grid
@@ -44,10 +46,11 @@ def warm_kernels() -> dict:
                       power_ref_C=[20.0, 20.0], ambient_C=20.0)
     for method in METHODS:
         solve_transient(pb, method=method)
-    stats = _transient_kernel.stats
+    loss_kernels = warm_loss_kernels()  # the loss model's load passes
+    stats = [k.stats for k in (_transient_kernel, *loss_kernels)]
     return {"seconds": time.perf_counter() - t0,
-            "cache_hits": int(sum(stats.cache_hits.values())),
-            "cache_misses": int(sum(stats.cache_misses.values()))}
+            "cache_hits": int(sum(sum(s.cache_hits.values()) for s in stats)),
+            "cache_misses": int(sum(sum(s.cache_misses.values()) for s in stats))}
 
 
 if __name__ == "__main__":

@@ -300,15 +300,27 @@ def bearing_torque_skf2004(
 
 def _load_moment_skf(bearing_type, d_mm, D_mm, d_m, n, nu_mm, G_rr, G_sl, K_rs, mu_bl, mu_EHL):
     """phi_ish phi_rs M_rr + M_sl [N mm] of the SKF 2004 model (inputs in mm, 1/min, mm2/s)."""
+    a, b, mu_sl = _speed_factors_skf(bearing_type, d_mm, D_mm, d_m, n, nu_mm, K_rs, mu_bl,
+                                     mu_EHL)
+    return a * (G_rr * b) + G_sl * mu_sl
+
+
+def _speed_factors_skf(bearing_type, d_mm, D_mm, d_m, n, nu_mm, K_rs, mu_bl, mu_EHL):
+    """The factors of the SKF 2004 load moment that depend on speed and viscosity only:
+    (phi_ish phi_rs, (nu n)^0.6, mu_sl) with M_rr = G_rr (nu n)^0.6, M_sl = G_sl mu_sl.
+
+    phi_ish = 1 / (1 + 1.84e-9 (n d_m)^1.28 nu^0.64), phi_rs = exp(-K_rs nu n (d + D)
+    sqrt(K_z / (2 (D - d)))), mu_sl = phi_bl mu_bl + (1 - phi_bl) mu_EHL, phi_bl =
+    exp(-2.6e-8 (n nu)^1.4 d_m) (SKF General Catalogue 6000 (2005); inputs in mm, 1/min,
+    mm2/s).
+    """
     K_z = _K_Z[bearing_type]
     nun = nu_mm * n
     phi_ish = 1.0 / (1.0 + 1.84e-9 * (n * d_m) ** 1.28 * nu_mm**0.64)
     phi_rs = np.exp(-K_rs * nun * (d_mm + D_mm) * np.sqrt(K_z / (2.0 * (D_mm - d_mm))))
-    M_rr = G_rr * nun**0.6
     phi_bl = np.exp(-2.6e-8 * nun**1.4 * d_m)
     mu_e = _MU_EHL_DEFAULT[bearing_type] if mu_EHL is None else np.asarray(mu_EHL)
-    M_sl = G_sl * (phi_bl * mu_bl + (1.0 - phi_bl) * mu_e)
-    return phi_ish * phi_rs * M_rr + M_sl
+    return phi_ish * phi_rs, nun**0.6, phi_bl * mu_bl + (1.0 - phi_bl) * mu_e
 
 
 def _drag_moment_skf(bearing_type, d_mm, D_mm, d_m, n, B, V_M, n_rows):

@@ -1,0 +1,230 @@
+"""The compiled load passes of the loss model against the numpy reference.
+
+:mod:`thermal_core.losses.kernels` and :mod:`thermal_core.losses.batch` restate the SKF 2004
+bearing moments and the bearing loads of :mod:`thermal_core.losses.bearings.skf2004` and
+:mod:`thermal_core.losses.shaft_statics` with the same operations in the same order; with
+numpy's float64 ``pow``, ``exp``, ``sin`` calling the C library (x86-64 without AVX-512, as
+numba does) the numbers are the same bit for bit. The comparisons allow a relative 1e-13
+(SIMD builds of numpy can differ in the last bit) and report exact equality where it holds.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from functools import cache
+
+import numpy as np
+import pytest
+
+from thermal_core.config import ModelsConfig
+from thermal_core.gearbox import build_gearbox, load_gearbox
+from thermal_core.load_case import LoadSteps
+from thermal_core.losses.batch import BearingPasses, ShaftLoads, skf2004_group_constants
+from thermal_core.losses.bearings import BEARING_TYPES, bearing_torque_skf2004
+from thermal_core.losses.elements import bearing_groups
+from thermal_core.losses.evaluation import bearing_powers
+from thermal_core.losses.gearbox_losses import LossModel
+from thermal_core.losses.kernels import (
+    bearing_loads_kernel,
+    skf2004_group_powers,
+    warm_loss_kernels,
+)
+from thermal_core.losses.shaft_statics import bearing_loads
+from thermal_core.model import GearboxModel
+from thermal_core.state import load_state, node_powers, node_powers_stacked
+
+RTOL = 1e-13
+IMMERSION_M = {"G1": 0.0, "G2": 0.0, "G3": 0.0, "G4": 0.0038999418464991664}
+
+
+def assert_same(fast, ref):
+    """Within RTOL (see the module docstring); zeros exactly."""
+    np.testing.assert_allclose(fast, ref, rtol=RTOL, atol=0.0)
+
+
+@dataclasses.dataclass
+class _Bearing:
+    name: str
+    type: str
+    d: float
+    D: float
+    B: float
+    series: str
+    C0: float
+
+
+def _bearings(rng, btype, k):
+    out = []
+    for j in range(k):
+        d = rng.uniform(0.02, 0.08)
+        out.append(_Bearing(f"{btype}{j}", btype, d, d * rng.uniform(1.6, 2.4),
+                            rng.uniform(0.012, 0.03), rng.choice(["62", "63", "60", "160"]),
+                            rng.uniform(8e3, 4e4)))
+    return out
+
+
+def _loads(rng, steps, n):
+    """Radial and axial loads with both signs, exact zeros and axial loads below the
+    deep-groove F_a = 0 threshold."""
+    Fr = rng.normal(0.0, 3e3, (steps, n))
+    Fa = rng.normal(0.0, 1.5e3, (steps, n))
+    Fr[::7] = 0.0
+    Fa[::5] = 0.0
+    Fa[1::9] = 5e-4
+    return Fr, Fa
+
+
+@pytest.mark.parametrize("btype", BEARING_TYPES)
+@pytest.mark.parametrize(
+    "options",
+    [{}, {"V_M": 1.2e-3, "K_rs": 6e-8, "mu_bl": 0.12, "n_rows": 2},
+     {"mu_EHL": 0.04, "V_M": 1.49e-4}],
+)
+def test_skf2004_passes_match_reference(btype, options):
+    rng = np.random.default_rng(10 * BEARING_TYPES.index(btype) + len(options))
+    steps, k = 300, 3
+    bs = _bearings(rng, btype, k)
+    kw = dict(options)
+    if btype == "tapered_roller":
+        kw["Y"] = rng.uniform(1.2, 2.0, k)
+    elif btype != "deep_groove_ball" or options:
+        kw.setdefault("d_seal", np.array([b.d * 1.2 for b in bs]))
+    groups = bearing_groups(bs, "skf2004", "mineral", kw)
+    consts = [skf2004_group_constants(g[0], *g[2:7], g[7]) for g in groups]
+    assert all(c is not None for c in consts)
+    w = rng.normal(0.0, 800.0, (steps, k))
+    w[::4] = 0.0  # standstill
+    nu = rng.uniform(3e-6, 2e-4, (steps, k))
+    passes = BearingPasses(groups, bearing_torque_skf2004, consts, w, nu)
+    for _ in range(3):  # several load passes with the same speed factors
+        Fr, Fa = _loads(rng, steps, k)
+        fast = passes.powers(Fr, Fa)
+        ref = bearing_powers(groups, bearing_torque_skf2004, Fr, Fa, w, nu)
+        for f, r in zip(fast, ref, strict=True):
+            assert_same(f, r)
+
+
+def test_skf2004_group_constants_refers_unsupported_options_to_the_reference():
+    rng = np.random.default_rng(3)
+    bs = _bearings(rng, "cylindrical_roller", 2)
+    (g,) = bearing_groups(bs, "skf2004", "mineral", {"V_M": np.zeros((5, 2))})
+    assert skf2004_group_constants(g[0], *g[2:7], g[7]) is None  # V_M per step
+    (g,) = bearing_groups(bs, "skf2004", "mineral", {"unknown": 1.0})
+    assert skf2004_group_constants(g[0], *g[2:7], g[7]) is None
+    w, nu = np.full((4, 2), 100.0), np.full((4, 2), 1e-5)
+    passes = BearingPasses([g], bearing_torque_skf2004, [None], w, nu)
+    with pytest.raises(TypeError):  # the reference's own error
+        passes.powers(np.ones((4, 2)), np.ones((4, 2)))
+
+
+def _shaft(bearings, rule, y, points, start):
+    """A shaft of the statics of build_shaft_statics with force points (stage, y, r, phi,
+    hand) starting at column ``start``."""
+    return dict(bearings=bearings, y=y, rule=rule,
+                stage=np.array([p[0] for p in points]), role=["pinion"] * len(points),
+                yF=np.array([p[1] for p in points]), rF=np.array([p[2] for p in points]),
+                phiF=np.array([p[3] for p in points]), hand=np.array([p[4] for p in points]),
+                cols=slice(start, start + len(points)))
+
+
+def _statics(rng):
+    """Shafts with one, two and three force points under every axial rule."""
+    def pts(n):
+        return [(int(rng.integers(0, 3)), rng.uniform(-0.05, 0.15), rng.uniform(0.02, 0.12),
+                 rng.uniform(-np.pi, np.pi), float(rng.choice([-1.0, 1.0]))) for _ in range(n)]
+    layout = [([0, 1], "A", [0.0, 0.12], 1), ([2, 3], "B", [0.01, 0.2], 1),
+              ([4, 5], "cross_located", [0.15, -0.02], 1), ([6], "single", [0.05], 1),
+              ([7, 8], "A", [0.0, 0.1], 2), ([9, 10], "cross_located", [-0.03, 0.14], 2),
+              ([11, 12], "B", [0.18, 0.02], 3), ([13], "single", [0.04], 2),
+              ([14, 15], "cross_located", [0.2, 0.01], 3)]
+    shafts, start = [], 0
+    for b, rule, y, n in layout:
+        shafts.append(_shaft(b, rule, y, pts(n), start))
+        start += n
+    cat = {k: np.concatenate([sh[k] for sh in shafts])
+           for k in ("stage", "yF", "rF", "phiF", "hand")}
+    cat["alpha"] = rng.uniform(0.3, 0.45, start)
+    cat["beta_w"] = rng.uniform(0.0, 0.5, start)
+    cat["factor"] = rng.uniform(0.3, 3.0, start)
+    return shafts, cat, 16
+
+
+@pytest.mark.parametrize("steps", [1, 2, 7, 40, 301])
+def test_shaft_loads_match_reference(steps):
+    rng = np.random.default_rng(steps)
+    shafts, points, n_b = _statics(rng)
+    sl = ShaftLoads(shafts, points, n_b)
+    T_near = [rng.normal(0.0, 300.0, steps) for _ in range(3)]  # traction and recuperation
+    T_near[1][::3] = 0.0
+    fast = sl(T_near, steps)
+    ref = bearing_loads(shafts, points, T_near, steps, n_b)
+    for f, r in zip(fast, ref, strict=True):
+        assert_same(f, r)
+
+
+@cache
+def _id3(bearing=None):
+    gb = load_gearbox("vw_id3")
+    if bearing:
+        m = gb.config.models
+        gb = build_gearbox(dataclasses.replace(gb.config, models=ModelsConfig(
+            bearing=bearing, seal=m.seal, churning=m.churning, mesh_friction=m.mesh_friction)))
+    return gb
+
+
+def _inputs(rng, steps, n_gears=4):
+    w = rng.uniform(0.0, 1600.0, steps)
+    t = rng.normal(0.0, 150.0, steps)  # traction and recuperation
+    w[::6] = 0.0  # standstill
+    t[2::7] = 0.0  # coasting at zero torque
+    T = rng.uniform(290.0, 400.0, (steps, n_gears))
+    return w, t, T
+
+
+@pytest.mark.parametrize(("bearing", "options"),
+                         [(None, None), (None, {"V_M": 1.2e-3}), ("palmgren", None)])
+def test_loss_model_compiled_matches_numpy(bearing, options):
+    gb = _id3(bearing)
+    fast = LossModel(gb, immersion_m=IMMERSION_M, bearing_options=options)
+    ref = LossModel(gb, immersion_m=IMMERSION_M, bearing_options=options, compiled=False)
+    rng = np.random.default_rng(11)
+    for steps in (1, 20, 333):
+        w, t, T = _inputs(rng, steps)
+        T_b = rng.uniform(290.0, 400.0, (steps, len(fast.bearing_names)))
+        a = fast.evaluate(w, t, T, T_bearing_K=T_b)
+        b = ref.evaluate(w, t, T, T_bearing_K=T_b)
+        assert_same(a.loss_W, b.loss_W)
+        assert_same(a.load_dependent_W, b.load_dependent_W)
+
+
+@cache
+def _model():
+    return GearboxModel(load_gearbox("vw_id3"))
+
+
+@pytest.mark.parametrize("steps", [1, 3, 20, 300])
+def test_node_powers_stacked_equals_one_by_one(steps):
+    m = _model()
+    rng = np.random.default_rng(steps)
+    w, t, _ = _inputs(rng, steps)
+    ld = load_state(m, LoadSteps("x", np.arange(steps + 1.0), w, t))
+    T = rng.uniform(20.0, 120.0, (steps, m.network.n))
+    stacked = node_powers_stacked(m, ld, [T, T + 1.0])
+    for (res, P), T_i in zip(stacked, (T, T + 1.0), strict=True):
+        res_1, P_1 = node_powers(m, ld, T_i)
+        np.testing.assert_array_equal(P, P_1)
+        np.testing.assert_array_equal(res.loss_W, res_1.loss_W)
+        np.testing.assert_array_equal(res.load_dependent_W, res_1.load_dependent_W)
+        np.testing.assert_array_equal(res.T_oil_K, res_1.T_oil_K)
+
+
+def test_warm_loss_kernels_cover_the_evaluation():
+    kernels = warm_loss_kernels()
+    assert kernels == (skf2004_group_powers, bearing_loads_kernel)
+    before = [len(k.signatures) for k in kernels]
+    lm = _model().loss_model
+    rng = np.random.default_rng(5)
+    for steps in (1, 2, 40):
+        w, t, T = _inputs(rng, steps)
+        lm.evaluate(w, t, T)
+    assert [len(k.signatures) for k in kernels] == before  # nothing compiled in the passes
