@@ -45,7 +45,7 @@ import numpy as np
 
 from thermal_core.errors import InputError
 from thermal_core.solver import make_problem, solve_transient
-from thermal_core.state import LoadState, node_powers_stacked, operating_state
+from thermal_core.state import LoadState, node_powers, node_powers_stacked, operating_state
 
 __all__ = ["COUPLINGS", "WINDOW_STEPS", "StepTerms", "step_terms", "step_problem",
            "predict_trajectory", "slice_load", "check_coupling"]
@@ -85,14 +85,23 @@ def step_terms(model, ld: LoadState, T_ref: np.ndarray, amb: float,
 
     The node powers at ``T_ref`` (prescribed nodes at their values, as
     :func:`~thermal_core.state.operating_state` takes them) and at ``T_ref + 1 K`` come from
-    one stacked evaluation (:func:`~thermal_core.state.node_powers_stacked`).
+    one stacked evaluation (:func:`~thermal_core.state.node_powers_stacked`); when that
+    raises an :class:`InputError` (e.g. a temperature outside the lubricant model's range),
+    the two evaluations one by one raise it as they did before.
     """
     net = model.network
     shape = (ld.steps.steps, net.n)
     T0 = net.with_fixed(np.broadcast_to(np.asarray(T_ref, dtype=float), shape))
-    (res, P), (_, P1) = node_powers_stacked(model, ld, [T0, np.broadcast_to(T_ref + 1.0, shape)])
-    st = operating_state(model, ld, T_ref, ambient_C=amb, convection=convection,
-                         powers=(res, P))
+    try:
+        (res, P), (_, P1) = node_powers_stacked(model, ld,
+                                                [T0, np.broadcast_to(T_ref + 1.0, shape)])
+    except InputError:  # raised as the evaluations one by one raise it (which field, values)
+        st = operating_state(model, ld, T_ref, ambient_C=amb, convection=convection)
+        P = st.power_W
+        _, P1 = node_powers(model, ld, T_ref + 1.0)
+    else:
+        st = operating_state(model, ld, T_ref, ambient_C=amb, convection=convection,
+                             powers=(res, P))
     with np.errstate(divide="ignore", invalid="ignore"):
         coeff = np.where(P > 1e-12, (P1 - P) / P, 0.0)
     return StepTerms(T_ref, st, P, coeff)

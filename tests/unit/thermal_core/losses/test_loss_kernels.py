@@ -228,3 +228,21 @@ def test_warm_loss_kernels_cover_the_evaluation():
         w, t, T = _inputs(rng, steps)
         lm.evaluate(w, t, T)
     assert [len(k.signatures) for k in kernels] == before  # nothing compiled in the passes
+
+
+def test_step_terms_raise_as_the_evaluations_one_by_one():
+    from thermal_core.coupling import step_terms
+    from thermal_core.errors import InputError
+    from thermal_core.state import operating_state
+
+    m = _model()
+    rng = np.random.default_rng(2)
+    w, t, _ = _inputs(rng, 4)
+    ld = load_state(m, LoadSteps("x", np.arange(5.0), w, t))
+    T = np.full((4, m.network.n), 430.0)  # 703.15 K: above the lubricant model's range
+    with pytest.raises(InputError) as one_by_one:
+        operating_state(m, ld, T, ambient_C=24.0)
+    with pytest.raises(InputError) as stacked:
+        step_terms(m, ld, T, 24.0)
+    assert str(stacked.value) == str(one_by_one.value)
+    assert "703.15" in str(stacked.value)
