@@ -58,8 +58,11 @@ The model's parts live beside it: :mod:`~thermal_core.losses.result` (Component,
 LossResult), :mod:`~thermal_core.losses.inputs` (broadcasting of the per-step inputs),
 :mod:`~thermal_core.losses.elements` (gear and bearing constants),
 :mod:`~thermal_core.losses.stages` (power-flow topology, stage constants, mesh torques),
-:mod:`~thermal_core.losses.shaft_statics` (bearing loads) and
-:mod:`~thermal_core.losses.evaluation` (per-step component powers). The names importers use
+:mod:`~thermal_core.losses.shaft_statics` (bearing loads),
+:mod:`~thermal_core.losses.evaluation` (per-step component powers) and
+:mod:`~thermal_core.losses.batch` with :mod:`~thermal_core.losses.kernels` (the bearing
+loads and SKF 2004 moments of the load passes, compiled, with what no pass changes computed
+once per evaluation; the same numbers as the numpy functions). The names importers use
 (Component, LossResult, COMPONENT_KINDS, TAPERED_ROLLER_Y_DEFAULT) are re-exported here.
 """
 
