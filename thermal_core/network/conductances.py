@@ -57,6 +57,16 @@ geometry are computed by the template and given (31-34, 38-40); the air gap (35)
 Kaye at the rotor speed, each half link ``2 h A`` (the two halves in series give ``h A``),
 and the end space (36, 37) by ``h = k1 (1 + k2 v^k3)`` at the rotor's peripheral speed
 (:mod:`thermal_core.motor.correlations`), air properties at the air node's temperature.
+
+Evaluation. The kernels of :data:`G_KERNELS` are the numpy reference. :func:`evaluate_conductances`
+takes the links whose conductance depends on neither speed nor temperature (conduction,
+fitted joints, contact, given, flank-flank) from a row computed once per link table
+(:attr:`LinkTable.plan`), and the convective links of the oil-air space (3, 5, 6, 9, 13,
+15, 17, 18, 20, 22), the faces to ambient (7, 30) and the rotating cylinders in air (2, 26,
+27) from the compiled kernels of :mod:`thermal_core.network.compiled`, which perform the
+same operations element by element (bitwise the same conductances, checked by
+``tests/unit/thermal_core/network/test_compiled.py``); the other types through their
+kernel.
 """
 
 from __future__ import annotations
@@ -81,6 +91,17 @@ from thermal_core.correlations.rotating import (
     h_rotating_disc_cobb_saunders,
     h_rotating_shaft_kreith,
     h_tooth_flank_mist,
+)
+from thermal_core.network.compiled import (
+    OIL_BEARING,
+    OIL_DISC,
+    OIL_FLANK,
+    OIL_HOUSING,
+    OIL_OIL,
+    OIL_SHAFT,
+    air_face_conductances,
+    oil_side_conductances,
+    rotating_cylinder_air_h,
 )
 from thermal_core.network.types import ConnectionType
 from thermal_core.properties.air import air_properties
@@ -148,6 +169,13 @@ class LinkTable:
     @property
     def m(self) -> int:
         return int(self.type_id.size)
+
+    @cached_property
+    def plan(self) -> _Plan:
+        """What :func:`evaluate_conductances` computes how, prepared once per link table:
+        the links of every type, the conductance row of the state-independent types and
+        the per-link parameters of the compiled kernels."""
+        return _make_plan(self)
 
 
 @dataclass(frozen=True)
@@ -282,6 +310,14 @@ def convective_coefficients(lt: LinkTable, st: ConductanceState) -> dict[int, np
     return out
 
 
+def _static(kernel):
+    """Mark a kernel whose conductance depends on neither speed nor temperature (it is
+    evaluated once per link table by :func:`evaluate_conductances`)."""
+    kernel.state_independent = True
+    return kernel
+
+
+@_static
 def _G_conduction(lt, st, idx):
     return np.broadcast_to(_cond(lt.length[idx], lt.k_a[idx], lt.k_b[idx], lt.area[idx]),
                            (st.omega_shaft.shape[0], idx.size))
@@ -301,7 +337,7 @@ def _G_fitted(t: ConnectionType):
             R_body = 1.0 / _cond(lt.length[idx], lt.k_a[idx], lt.k_b[idx], A)
         return np.broadcast_to(1.0 / (1.0 / (h_fit * A) + R_body),
                                (st.omega_shaft.shape[0], idx.size))
-    return G
+    return _static(G)
 
 
 def _G_convective(t: ConnectionType):
@@ -348,11 +384,13 @@ def _G_coupling(pick: int):
     return G
 
 
+@_static
 def _G_contact(lt, st, idx):
     """Bolted or fitted boundary joint: ``h_contact A``."""
     return np.broadcast_to(lt.h_contact[idx] * lt.area[idx], (st.omega_shaft.shape[0], idx.size))
 
 
+@_static
 def _G_given(lt, st, idx):
     """The configured conductance of a link to an external node."""
     return np.broadcast_to(lt.given_conductance[idx], (st.omega_shaft.shape[0], idx.size))
@@ -392,6 +430,7 @@ def _G_rings(pick: int):
     return G
 
 
+@_static
 def _G_none(lt, st, idx):
     """Flank-flank: no heat path in this model (the mesh loss goes to both flanks)."""
     return np.zeros((st.omega_shaft.shape[0], idx.size))
@@ -435,11 +474,120 @@ def evaluate_conductances(lt: LinkTable, st: ConductanceState) -> np.ndarray:
     """Conductance of every link for every step, ``G[steps, m]`` [W/K].
 
     One vectorised kernel per connection type present (:data:`G_KERNELS`), no loop over
-    links.
+    links; the state-independent types from the row of :attr:`LinkTable.plan`, the
+    convective types of the oil-air space, the faces to ambient and the rotating cylinders
+    in air through the compiled kernels of :mod:`thermal_core.network.compiled` (the same
+    numbers as their numpy kernels).
     """
+    plan = lt.plan
     steps = st.omega_shaft.shape[0]
-    G = np.zeros((steps, lt.m))
-    for t in np.unique(lt.type_id):
-        idx = np.flatnonzero(lt.type_id == t)
-        G[:, idx] = G_KERNELS[ConnectionType(int(t))](lt, st, idx)
+    G = np.empty((steps, lt.m))
+    G[:] = plan.static_row
+    if plan.oil is not None or plan.cylinders:
+        omega = np.ascontiguousarray(st.omega_shaft, dtype=float)
+    if plan.oil is not None:
+        mp = st.mist
+        oil_side_conductances(G, *plan.oil, omega, _c(mp.k), _c(mp.nu), _c(mp.Pr))
+    if plan.faces is not None or plan.cylinders:
+        T_node, T_amb = _c(st.T_node_K), _c(st.T_amb_K)
+    if plan.faces is not None:
+        u = np.asarray(st.air_speed, dtype=float)
+        forced = bool(np.any(u > 0))
+        air_face_conductances(G, *plan.faces, T_node, T_amb, _c(np.broadcast_to(u, (steps,))),
+                              forced)
+    for idx, pick, args, fin in plan.cylinders:
+        h = np.empty((steps, idx.size))
+        rotating_cylinder_air_h(h, *args, omega, T_node, T_amb)
+        Gc = G_fin_adiabatic_tip(h, *fin) if pick < 0 else G_fin_prescribed_tip(h, *fin)[pick]
+        G[:, idx] = Gc
+    for t, idx in plan.generic:
+        G[:, idx] = G_KERNELS[t](lt, st, idx)
     return G
+
+
+def _c(a) -> np.ndarray:
+    """A C-contiguous float64 array (the argument type of the compiled kernels)."""
+    return np.ascontiguousarray(a, dtype=np.float64)
+
+
+#: Model code of the compiled oil-side kernel per type.
+_OIL_CODES = {CT.SHAFT_OIL: OIL_SHAFT, CT.INNER_RING_OIL: OIL_DISC, CT.TOOTH_OIL: OIL_DISC,
+              CT.BODY_OIL: OIL_DISC, CT.FLANK_OIL: OIL_FLANK, CT.SEAL_OIL: OIL_BEARING,
+              CT.ROLLER_OIL: OIL_BEARING, CT.OUTER_RING_OIL: OIL_BEARING,
+              CT.OIL_HOUSING: OIL_HOUSING, CT.OIL_OIL: OIL_OIL}
+#: Faces in air to ambient: type -> emissivity of the link table's field (None: the
+#: housing's ``emissivity``).
+_FACE_TYPES = {CT.HOUSING_AMBIENT: None, CT.MOUNTING_AMBIENT: "surface_emissivity"}
+#: Rotating cylinders in air: type -> (pick of the fin pair, -1: adiabatic tip; emissivity).
+_CYLINDER_TYPES = {CT.SHAFT_AMBIENT: (-1, None), CT.COUPLING_MACHINE: (0, "surface_emissivity"),
+                   CT.COUPLING_AMBIENT: (1, "surface_emissivity")}
+
+
+@dataclass(frozen=True, eq=False)
+class _Plan:
+    """The prepared evaluation of a link table (see :func:`evaluate_conductances`)."""
+
+    static_row: np.ndarray    # (m,) conductance of the state-independent links, 0 elsewhere
+    oil: tuple | None         # per-link arguments of ``oil_side_conductances``
+    faces: tuple | None       # per-link arguments of ``air_face_conductances``
+    cylinders: tuple          # (idx, pick, kernel arguments, fin arguments) per type
+    generic: tuple            # (type, idx): through ``G_KERNELS``
+
+
+class _OneStep:
+    """The step count the state-independent kernels read (one step)."""
+
+    omega_shaft = np.zeros((1, 0))
+
+
+def _emissivity(lt: LinkTable, field: str | None, idx: np.ndarray) -> np.ndarray:
+    if field is None:
+        return np.full(idx.size, float(lt.emissivity))
+    return np.ascontiguousarray(getattr(lt, field)[idx], dtype=float)
+
+
+def _make_plan(lt: LinkTable) -> _Plan:
+    static_row = np.zeros(lt.m)
+    oil, faces, cylinders, generic = [], [], [], []
+    for t in np.unique(lt.type_id):
+        t = ConnectionType(int(t))
+        idx = np.flatnonzero(lt.type_id == t)
+        kernel = G_KERNELS[t]
+        if getattr(kernel, "state_independent", False):
+            static_row[idx] = kernel(lt, _OneStep, idx)[0]
+        elif t in _OIL_CODES:
+            oil.append((idx, np.full(idx.size, _OIL_CODES[t], dtype=np.int64)))
+        elif t in _FACE_TYPES and np.isin(lt.orientation[idx], (0, 1, 2)).all():
+            faces.append((idx, _emissivity(lt, _FACE_TYPES[t], idx)))
+        elif t in _CYLINDER_TYPES:
+            pick, field = _CYLINDER_TYPES[t]
+            args = (_int(lt.shaft[idx]), _flt(lt.speed_factor[idx]), _flt(2 * lt.radius[idx]),
+                    _int(lt.surface_node[idx]), _emissivity(lt, field, idx))
+            fin = (lt.perimeter[idx], lt.k_a[idx], np.pi * lt.radius[idx] ** 2,
+                   lt.fin_length[idx])
+            cylinders.append((idx, pick, args, fin))
+        else:
+            generic.append((t, idx))
+    oil_args = face_args = None
+    if oil:
+        idx = np.concatenate([i for i, _ in oil])
+        code = np.concatenate([c for _, c in oil])
+        oil_args = (_int(idx), code, _int(lt.shaft[idx]), _flt(lt.speed_factor[idx]),
+                    _flt(lt.radius[idx]), _flt(lt.char_length[idx]), _int(lt.oil[idx]),
+                    _flt(lt.area[idx]), _flt(lt.length[idx]), float(lt.bearing_oil_constant),
+                    float(H_MIN_OIL_W_PER_M2K), float(SPLASH_VELOCITY_FACTOR))
+    if faces:
+        idx = np.concatenate([i for i, _ in faces])
+        order = np.argsort(lt.surface_node[idx], kind="stable")  # faces of a node together
+        idx, eps = idx[order], np.concatenate([e for _, e in faces])[order]
+        face_args = (_int(idx), _int(lt.orientation[idx]), _flt(lt.char_length[idx]),
+                     _int(lt.surface_node[idx]), _flt(eps), _flt(lt.area[idx]))
+    return _Plan(static_row, oil_args, face_args, tuple(cylinders), tuple(generic))
+
+
+def _int(a) -> np.ndarray:
+    return np.ascontiguousarray(a, dtype=np.int64)
+
+
+def _flt(a) -> np.ndarray:
+    return np.ascontiguousarray(a, dtype=np.float64)

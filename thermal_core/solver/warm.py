@@ -13,7 +13,9 @@ run, and every worker of the optimiser's process pool calls it at start
 (:mod:`optimizer.backends`), so that no design pays for it.
 
 The problem has the argument types of every simulation (float64 C-contiguous rows, int64
-index arrays), so the kernel is not compiled again for a real network.
+index arrays), so the kernel is not compiled again for a real network. The conductance
+kernels of :mod:`thermal_core.network.compiled` are loaded in the same call
+(:func:`~thermal_core.network.compiled.warm_conductance_kernels`).
 """
 
 from __future__ import annotations
@@ -31,6 +33,7 @@ def warm_kernels() -> dict:
     ``cache_misses`` > 0 means the machine code was compiled (and written to the cache)
     in this call; 0 with ``cache_hits`` > 0 means it was loaded from the cache.
     """
+    from thermal_core.network.compiled import warm_conductance_kernels
     from thermal_core.solver.kernels import _transient_kernel
     from thermal_core.solver.methods import METHODS
     from thermal_core.solver.problem import make_problem, time_grid
@@ -44,13 +47,14 @@ def warm_kernels() -> dict:
                       power_ref_C=[20.0, 20.0], ambient_C=20.0)
     for method in METHODS:
         solve_transient(pb, method=method)
+    network = warm_conductance_kernels()
     stats = _transient_kernel.stats
     return {"seconds": time.perf_counter() - t0,
-            "cache_hits": int(sum(stats.cache_hits.values())),
-            "cache_misses": int(sum(stats.cache_misses.values()))}
+            "cache_hits": int(sum(stats.cache_hits.values())) + network["cache_hits"],
+            "cache_misses": int(sum(stats.cache_misses.values())) + network["cache_misses"]}
 
 
 if __name__ == "__main__":
     r = warm_kernels()
     how = "compiled and cached" if r["cache_misses"] else "loaded from the cache"
-    print(f"gearheat: solver kernels {how} in {r['seconds']:.1f} s")
+    print(f"gearheat: solver and conductance kernels {how} in {r['seconds']:.1f} s")
