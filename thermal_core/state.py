@@ -143,7 +143,7 @@ def operating_state(model, load, T_C, *, ambient_C: float | None = None,
         load = load_state(model, load)
     net = model.network
     T_C = net.with_fixed(np.broadcast_to(np.asarray(T_C, dtype=float), (load.steps.steps, net.n)))
-    cs = conductance_state(model, load, T_C, ambient_C=ambient_C)
+    cs = _conductance_state(model, load, T_C, ambient_C)
     G = evaluate_conductances(model.network.link_table, cs)
     if convection != "model":
         from thermal_core.network.bands import CONVECTION_MODES, conductances_at_band_end
@@ -164,9 +164,17 @@ def conductance_state(model, load: LoadState, T_C: np.ndarray, *,
                       ambient_C: float | None = None) -> ConductanceState:
     """The state the conductance kernels read: speeds, oil fractions, temperatures, oil
     properties at the oil-space temperatures; ``T_C`` (steps, n) [C]."""
+    net = model.network
+    T_C = net.with_fixed(np.broadcast_to(np.asarray(T_C, dtype=float), (load.steps.steps, net.n)))
+    return _conductance_state(model, load, T_C, ambient_C)
+
+
+def _conductance_state(model, load: LoadState, T_C: np.ndarray,
+                       ambient_C: float | None) -> ConductanceState:
+    """:func:`conductance_state` of temperatures ``T_C`` (steps, n) [C] whose prescribed
+    nodes are already at their values."""
     net, cfg = model.network, model.config
     steps = load.steps.steps
-    T_C = net.with_fixed(np.broadcast_to(np.asarray(T_C, dtype=float), (steps, net.n)))
     T_amb_K = (cfg.ambient.temperature_K if ambient_C is None else ambient_C + _ZERO_C)
     T_oil_K = T_C[:, net.oil_nodes] + _ZERO_C
     props = oil_properties(cfg.lubricant, T_oil_K)

@@ -15,7 +15,10 @@ evaluated once per element and no (steps x links) temporaries arise:
   convection at the ambient air speed, plus linearised radiation;
 * :func:`rotating_cylinder_air_h`: the coefficient of a rotating cylinder in air (shaft
   ends, drive coupling; 2, 26, 27): Kreith/Becker mixed with Churchill-Chu free convection,
-  plus radiation (the fin formulas stay in numpy).
+  plus radiation (the fin formulas stay in numpy);
+* :func:`mist_fields`: the oil-air mist properties of every oil-air space (linear mixing);
+* :func:`capacity_flow_rates`: the capacity rates of the enthalpy flows of the oil-air
+  mixture (:mod:`thermal_core.network.enthalpy`).
 
 Every operation is written in the order of the numpy function it replaces, with the same
 libm calls (``pow``, ``exp``; ``sqrt`` where numpy computes ``x ** 0.5`` as a square root
@@ -68,6 +71,8 @@ __all__ = [
     "air_face_conductances",
     "rotating_cylinder_air_h",
     "free_face_h",
+    "mist_fields",
+    "capacity_flow_rates",
     "warm_conductance_kernels",
 ]
 
@@ -319,6 +324,59 @@ def rotating_cylinder_air_h(h, shaft, speed_factor, D, node, eps, omega, T_node,
             h[s, j] = _mixed(h_free, h_rot) + _h_rad(eps[j], Ts, Ta)
 
 
+@njit(cache=True, error_model="numpy")
+def mist_fields(alpha, T, rho_oil, nu_oil, k_oil, cp_oil):  # pragma: no cover - compiled
+    """Oil-air mist rho, nu, k, cp, mu, Pr (arrays like ``alpha``, 2-D) from air at ``T``
+    [K] and the oil properties, mixed linearly by the oil volume fraction ``alpha``: as
+    :func:`thermal_core.properties.mixture.mist_properties` (mixing rule of Fernandes,
+    Gear-Calculation ``GearC_epsilon/heat.py``; air as
+    :func:`thermal_core.properties.air.air_properties`), without its check of ``alpha``."""
+    shape = alpha.shape
+    rho, nu, k = np.empty(shape), np.empty(shape), np.empty(shape)
+    cp, mu, Pr = np.empty(shape), np.empty(shape), np.empty(shape)
+    for s in range(shape[0]):
+        for o in range(shape[1]):
+            Tx = T[s, o]
+            a = alpha[s, o]
+            b = 1.0 - a
+            rho_air = P_ATM / (R_AIR * Tx)
+            sT = math.sqrt(Tx)
+            mu_air = _MU_BETA_S * Tx * sT / (Tx + _MU_S)
+            k_air = _K_BETA * Tx * sT / (Tx + _K_S * math.exp(_NEG_K_EXP / Tx))
+            cp_air = (((_A4 * Tx + _A3) * Tx + _A2) * Tx + _A1) * Tx + _A0
+            r = b * rho_air + a * rho_oil[s, o]
+            n = b * (mu_air / rho_air) + a * nu_oil[s, o]
+            kk = b * k_air + a * k_oil[s, o]
+            c = b * cp_air + a * cp_oil[s, o]
+            m = r * n
+            rho[s, o], nu[s, o], k[s, o], cp[s, o], mu[s, o] = r, n, kk, c, m
+            Pr[s, o] = m * c / kk
+    return rho, nu, k, cp, mu, Pr
+
+
+@njit(cache=True, error_model="numpy")
+def capacity_flow_rates(out, col, mesh, shaft, prefactor, radius, area, o_from, o_to,
+                        axial_factor, omega, rho, cp):  # pragma: no cover - compiled
+    """Capacity rates ``out[:, col]`` [W/K] of the oil-air flows, in place: as
+    :func:`thermal_core.network.enthalpy.capacity_flows`, ``Cdot = rho cp Q`` with the
+    mean ``rho cp`` of the two ends' mixtures (``rho``, ``cp`` (steps, n_oil) at the oil-air
+    spaces ``o_from``, ``o_to``) and the volume rate of mesh pumping (``mesh``: ``Q =
+    prefactor |omega| / (2 pi)``, :func:`~thermal_core.network.enthalpy.tooth_space_volume_rate`)
+    or of the axial exchange (``Q = axial_factor |omega radius| area``,
+    :func:`~thermal_core.network.enthalpy.axial_exchange_volume_rate`)."""
+    two_pi = 2.0 * np.pi
+    for s in range(out.shape[0]):
+        for j in range(col.size):
+            a, b = o_from[j], o_to[j]
+            rho_cp = (0.0 + 0.5 * rho[s, a] * cp[s, a]) + 0.5 * rho[s, b] * cp[s, b]
+            w = omega[s, shaft[j]]
+            if mesh[j]:
+                Q = prefactor[j] * abs(w) / two_pi
+            else:
+                Q = axial_factor * abs(w * radius[j]) * area[j]
+            out[s, col[j]] = rho_cp * Q
+
+
 def warm_conductance_kernels() -> dict:
     """Compile or load the kernels of this module with the argument types of a simulation;
     ``{"cache_hits", "cache_misses"}`` summed over the kernels."""
@@ -329,8 +387,12 @@ def warm_conductance_kernels() -> dict:
                           f2)
     air_face_conductances(G, i1, i1, f1, i1, f1, f1, f2 * 300.0, f1 * 290.0, f1, True)
     rotating_cylinder_air_h(G, i1, f1, f1, i1, f1, f2, f2 * 300.0, f1 * 290.0)
+    mist_fields(f2 * 0.5, f2 * 300.0, f2, f2, f2, f2)
+    capacity_flow_rates(G, i1, np.ones(1, dtype=np.bool_), i1, f1, f1, f1, i1, i1, 0.01, f2,
+                        f2, f2)
     hits = misses = 0
-    for kernel in (oil_side_conductances, air_face_conductances, rotating_cylinder_air_h):
+    for kernel in (oil_side_conductances, air_face_conductances, rotating_cylinder_air_h,
+                   mist_fields, capacity_flow_rates):
         hits += int(sum(kernel.stats.cache_hits.values()))
         misses += int(sum(kernel.stats.cache_misses.values()))
     return {"cache_hits": hits, "cache_misses": misses}

@@ -100,12 +100,13 @@ from thermal_core.network.compiled import (
     OIL_OIL,
     OIL_SHAFT,
     air_face_conductances,
+    mist_fields,
     oil_side_conductances,
     rotating_cylinder_air_h,
 )
 from thermal_core.network.types import ConnectionType
 from thermal_core.properties.air import air_properties
-from thermal_core.properties.mixture import MistProperties, mist_properties
+from thermal_core.properties.mixture import MistProperties, _check_fraction, mist_properties
 
 __all__ = [
     "LinkTable",
@@ -202,9 +203,17 @@ class ConductanceState:
     @cached_property
     def mist(self) -> MistProperties:
         """Mist properties of every oil space at every step, (steps, n_oil) each: evaluated
-        once per state and gathered per link (:func:`_mist`)."""
-        return mist_properties(self.alpha_oil, self.T_oil_K, self.rho_oil, self.nu_oil,
-                               self.k_oil, self.cp_oil)
+        once per state and gathered per link (:func:`_mist`); by the compiled
+        :func:`~thermal_core.network.compiled.mist_fields` (the operations of
+        :func:`~thermal_core.properties.mixture.mist_properties`) for 2-D states."""
+        args = (self.alpha_oil, self.T_oil_K, self.rho_oil, self.nu_oil, self.k_oil,
+                self.cp_oil)
+        a = np.asarray(self.alpha_oil)
+        if a.ndim != 2 or any(np.shape(x) != a.shape for x in args):
+            return mist_properties(*args)
+        _check_fraction(a)
+        return MistProperties(*mist_fields(*(np.ascontiguousarray(x, dtype=np.float64)
+                                             for x in args)))
 
 
 def _cond(L, ka, kb, A):

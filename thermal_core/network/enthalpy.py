@@ -23,8 +23,12 @@ flows the exchange acts like a conductance of ``Cdot`` between the two spaces.
 
 from __future__ import annotations
 
+import weakref
+from dataclasses import dataclass
+
 import numpy as np
 
+from thermal_core.network.compiled import capacity_flow_rates
 from thermal_core.properties.mixture import mist_properties
 
 __all__ = [
@@ -100,34 +104,80 @@ def capacity_flows(net, alpha_oil: np.ndarray, props: dict, T_oil_K: np.ndarray,
         The same capacity rate in both directions of a pair (mean of the two mixtures), so
         the flows balance at every node and conserve energy; a coolant-loop flow (kind 2,
         :mod:`thermal_core.motor.coupling`) at its constant ``m_dot c_p`` (``flow_param[:, 0]``).
+
+    Notes
+    -----
+    The index arrays and mesh prefactors are prepared once per network; the rates are
+    computed by the compiled kernel
+    :func:`thermal_core.network.compiled.capacity_flow_rates` with the operations of
+    :func:`tooth_space_volume_rate` and :func:`axial_exchange_volume_rate` (bitwise the
+    same rates).
     """
+    plan = _plan(net)
     steps = omega.shape[0]
-    k = net.flow_from.size
-    if k == 0:
-        return np.zeros((steps, 0))
-    oil = net.flow_kind < 2
-    out = np.zeros((steps, k))
-    out[:, ~oil] = net.flow_param[~oil, 0]     # coolant loop: constant m_dot c_p
-    if not oil.any():
+    out = np.empty((steps, plan.row.size))
+    out[:] = plan.row                          # coolant loop: constant m_dot c_p
+    if plan.col.size == 0:
         return out
-    kind, param = net.flow_kind[oil], net.flow_param[oil]
     if mist is None:
         mist = mist_properties(alpha_oil, T_oil_K, props["rho_oil"], props["nu_oil"],
                                props["k_oil"], props["cp_oil"])
-    rho_cp = 0.0
-    for ends in (net.flow_from[oil], net.flow_to[oil]):
-        o = np.searchsorted(net.oil_nodes, ends)
-        rho_cp = rho_cp + 0.5 * mist.rho[:, o] * mist.cp[:, o]
-    Q = np.zeros((steps, kind.size))
-    mesh = kind == 0
-    if mesh.any():
-        p = param[mesh]
-        w = omega[:, p[:, 0].astype(int)]
-        Q[:, mesh] = tooth_space_volume_rate(w, p[:, 1], p[:, 2], p[:, 3])
-    ax = ~mesh
-    if ax.any():
-        p = param[ax]
-        w = omega[:, p[:, 0].astype(int)]
-        Q[:, ax] = axial_exchange_volume_rate(w * p[:, 3], p[:, 1])
-    out[:, oil] = rho_cp * Q
+    f = np.float64
+    capacity_flow_rates(out, plan.col, plan.mesh, plan.shaft, plan.prefactor, plan.radius,
+                        plan.area, plan.o_from, plan.o_to, AXIAL_EXCHANGE_FACTOR,
+                        np.ascontiguousarray(omega, dtype=f),
+                        np.ascontiguousarray(mist.rho, dtype=f),
+                        np.ascontiguousarray(mist.cp, dtype=f))
     return out
+
+
+@dataclass(frozen=True, eq=False)
+class _FlowPlan:
+    """The static part of :func:`capacity_flows` of one network: the coolant-loop row, and
+    per oil-air flow its column, kind, shaft column, mesh prefactor ``fill * 0.5 *
+    annulus`` (:func:`tooth_space_volume_rate`), axial radius and area, and end spaces."""
+
+    row: np.ndarray
+    col: np.ndarray
+    mesh: np.ndarray
+    shaft: np.ndarray
+    prefactor: np.ndarray
+    radius: np.ndarray
+    area: np.ndarray
+    o_from: np.ndarray
+    o_to: np.ndarray
+
+
+_PLANS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _plan(net) -> _FlowPlan:
+    """The flow plan of ``net``, prepared once per network object."""
+    try:
+        return _PLANS[net]
+    except KeyError:
+        pass
+    except TypeError:  # not weakly referable or not hashable: prepared every call
+        return _make_plan(net)
+    plan = _PLANS[net] = _make_plan(net)
+    return plan
+
+
+def _make_plan(net) -> _FlowPlan:
+    k = net.flow_from.size
+    row = np.zeros(k)
+    oil = net.flow_kind < 2
+    row[~oil] = net.flow_param[~oil, 0]
+    param = np.asarray(net.flow_param[oil], dtype=float).reshape(-1, 4)
+    mesh = net.flow_kind[oil] == 0
+    prefactor = np.zeros(mesh.size)
+    p = param[mesh]
+    annulus = 0.25 * np.pi * (np.asarray(p[:, 1]) ** 2 - np.asarray(p[:, 2]) ** 2) * p[:, 3]
+    prefactor[mesh] = MESH_EXCHANGE_FILL * 0.5 * annulus
+    ends = [np.searchsorted(net.oil_nodes, e) for e in (net.flow_from[oil], net.flow_to[oil])]
+    i64, f64 = np.int64, np.float64
+    c = np.ascontiguousarray
+    return _FlowPlan(row, c(np.flatnonzero(oil), dtype=i64), c(mesh, dtype=np.bool_),
+                     c(param[:, 0].astype(int), dtype=i64), c(prefactor, dtype=f64),
+                     c(param[:, 3], dtype=f64), c(param[:, 1], dtype=f64),
+                     c(ends[0], dtype=i64), c(ends[1], dtype=i64))

@@ -8,6 +8,8 @@ numpy builds with SIMD versions of them.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -25,6 +27,7 @@ from thermal_core.correlations.rotating import (
     h_rotating_shaft_kreith,
     h_tooth_flank_mist,
 )
+from thermal_core.errors import InputError
 from thermal_core.gearbox import load_gearbox
 from thermal_core.load_case import CycleLoad, StationaryLoad, load_steps
 from thermal_core.model import GearboxModel
@@ -35,8 +38,14 @@ from thermal_core.network.conductances import (
     SPLASH_VELOCITY_FACTOR,
     evaluate_conductances,
 )
+from thermal_core.network.enthalpy import (
+    axial_exchange_volume_rate,
+    capacity_flows,
+    tooth_space_volume_rate,
+)
 from thermal_core.network.types import ConnectionType
 from thermal_core.properties.air import air_properties
+from thermal_core.properties.mixture import mist_properties
 from thermal_core.state import conductance_state, load_state, operating_state
 
 RTOL = 1e-12
@@ -258,9 +267,66 @@ def test_band_modes_still_replace_the_convective_links():
 
 def test_warmed_kernels_serve_a_network_without_new_compilation():
     K.warm_conductance_kernels()
-    kernels = (K.oil_side_conductances, K.air_face_conductances, K.rotating_cylinder_air_h)
+    kernels = (K.oil_side_conductances, K.air_face_conductances, K.rotating_cylinder_air_h,
+               K.mist_fields, K.capacity_flow_rates)
     before = [len(k.signatures) for k in kernels]
     model = GearboxModel(load_gearbox("vw_id3_drive_unit"))
     ld = load_state(model, load_steps(CycleLoad("wltc3b"), model.gearbox))
     operating_state(model, ld, 40.0)
     assert [len(k.signatures) for k in kernels] == before
+
+
+def test_mist_fields_match_mist_properties():
+    """From dry air to pure oil (alpha 0 and 1 included)."""
+    rng = _rng()
+    shape = (STEPS, 7)
+    alpha = rng.random(shape) ** 4
+    alpha[0], alpha[1] = 0.0, 1.0
+    T = rng.uniform(240.0, 420.0, shape)
+    oil = (rng.uniform(800, 900, shape), 10.0 ** rng.uniform(-6, -3.5, shape),
+           rng.uniform(0.1, 0.16, shape), rng.uniform(1800, 2300, shape))
+    want = mist_properties(alpha, T, *oil)
+    for got, w in zip(K.mist_fields(alpha, T, *oil), want, strict=True):
+        _close(got, w)
+
+
+def test_state_mist_checks_the_oil_fraction():
+    model = GearboxModel(load_gearbox("vw_id3"))
+    ld = load_state(model, load_steps(CycleLoad("wltc3b"), model.gearbox))
+    cs = conductance_state(model, ld, 50.0)
+    bad = replace(cs, alpha_oil=cs.alpha_oil + 1.5)
+    with pytest.raises(InputError, match="alpha_oil"):
+        bad.mist  # noqa: B018
+
+
+def _capacity_flows_numpy(net, mist, omega):
+    """The capacity rates from the public volume-rate functions (the numpy reference)."""
+    out = np.zeros((omega.shape[0], net.flow_from.size))
+    oil = net.flow_kind < 2
+    out[:, ~oil] = net.flow_param[~oil, 0]
+    o_a, o_b = (np.searchsorted(net.oil_nodes, e) for e in (net.flow_from[oil],
+                                                            net.flow_to[oil]))
+    rho_cp = 0.0 + 0.5 * mist.rho[:, o_a] * mist.cp[:, o_a] + 0.5 * mist.rho[:, o_b] * mist.cp[
+        :, o_b]
+    p, kind = net.flow_param[oil], net.flow_kind[oil]
+    w = omega[:, p[:, 0].astype(int)]
+    Q = np.where(kind == 0, tooth_space_volume_rate(w, p[:, 1], p[:, 2], p[:, 3]),
+                 axial_exchange_volume_rate(w * p[:, 3], p[:, 1]))
+    out[:, oil] = rho_cp * Q
+    return out
+
+
+@pytest.mark.parametrize("name", ["vw_id3", "vw_id3_drive_unit"])
+def test_capacity_flows_match_the_volume_rate_functions(name):
+    """Mesh pumping, axial exchange and (drive unit) the coolant loop, standstill steps
+    included."""
+    model = GearboxModel(load_gearbox(name))
+    ld = load_state(model, load_steps(CycleLoad("wltc3b"), model.gearbox))
+    T = np.random.default_rng(5).uniform(10.0, 120.0, (ld.steps.steps, model.network.n))
+    cs = conductance_state(model, ld, T)
+    props = {k: getattr(cs, k) for k in ("rho_oil", "nu_oil", "k_oil", "cp_oil")}
+    assert (ld.omega == 0).any()
+    want = _capacity_flows_numpy(model.network, cs.mist, ld.omega)
+    _close(capacity_flows(model.network, ld.oil.alpha, props, cs.T_oil_K, ld.omega,
+                          mist=cs.mist), want)
+    _close(capacity_flows(model.network, ld.oil.alpha, props, cs.T_oil_K, ld.omega), want)
