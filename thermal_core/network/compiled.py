@@ -16,6 +16,7 @@ evaluated once per element and no (steps x links) temporaries arise:
 * :func:`rotating_cylinder_air_h`: the coefficient of a rotating cylinder in air (shaft
   ends, drive coupling; 2, 26, 27): Kreith/Becker mixed with Churchill-Chu free convection,
   plus radiation (the fin formulas stay in numpy);
+* :func:`ring_conductances`: rollers to rings (11, 12), Schäfer's bearing conductance;
 * :func:`mist_fields`: the oil-air mist properties of every oil-air space (linear mixing);
 * :func:`capacity_flow_rates`: the capacity rates of the enthalpy flows of the oil-air
   mixture (:mod:`thermal_core.network.enthalpy`).
@@ -71,6 +72,7 @@ __all__ = [
     "air_face_conductances",
     "rotating_cylinder_air_h",
     "free_face_h",
+    "ring_conductances",
     "mist_fields",
     "capacity_flow_rates",
     "warm_conductance_kernels",
@@ -325,6 +327,22 @@ def rotating_cylinder_air_h(h, shaft, speed_factor, D, node, eps, omega, T_node,
 
 
 @njit(cache=True, error_model="numpy")
+def ring_conductances(G, col, shaft, Z, D_w, d_i, log_D_w, omega_min,
+                      omega):  # pragma: no cover - compiled
+    """Conductances ``G[:, col]`` [W/K] of the rollers to a ring (types 11, 12), in place:
+    Schäfer (FAG 1993) ``G = Z 590 D_w^2 sqrt(ln(omega (d_i + D_w)/2000) + 7 - ln D_w)`` at
+    ``omega`` at least ``omega_min``, each ring half ``2 G``
+    (:func:`thermal_core.correlations.bearing_conductance.G_bearing_rings_schaefer_1993`);
+    ``log_D_w`` = ln D_w."""
+    for s in range(G.shape[0]):
+        for j in range(col.size):
+            w = _npmax(abs(abs(omega[s, shaft[j]])), omega_min)
+            D = D_w[j]
+            radicand = math.log(w * (d_i[j] + D) / 2000.0) + 7.0 - log_D_w[j]
+            G[s, col[j]] = 2.0 * (Z[j] * 590.0 * D * D * math.sqrt(_npmax(radicand, 0.0)))
+
+
+@njit(cache=True, error_model="numpy")
 def mist_fields(alpha, T, rho_oil, nu_oil, k_oil, cp_oil):  # pragma: no cover - compiled
     """Oil-air mist rho, nu, k, cp, mu, Pr (arrays like ``alpha``, 2-D) from air at ``T``
     [K] and the oil properties, mixed linearly by the oil volume fraction ``alpha``: as
@@ -387,12 +405,13 @@ def warm_conductance_kernels() -> dict:
                           f2)
     air_face_conductances(G, i1, i1, f1, i1, f1, f1, f2 * 300.0, f1 * 290.0, f1, True)
     rotating_cylinder_air_h(G, i1, f1, f1, i1, f1, f2, f2 * 300.0, f1 * 290.0)
+    ring_conductances(G, i1, i1, f1, f1, f1, f1, 1.0, f2)
     mist_fields(f2 * 0.5, f2 * 300.0, f2, f2, f2, f2)
     capacity_flow_rates(G, i1, np.ones(1, dtype=np.bool_), i1, f1, f1, f1, i1, i1, 0.01, f2,
                         f2, f2)
     hits = misses = 0
     for kernel in (oil_side_conductances, air_face_conductances, rotating_cylinder_air_h,
-                   mist_fields, capacity_flow_rates):
+                   ring_conductances, mist_fields, capacity_flow_rates):
         hits += int(sum(kernel.stats.cache_hits.values()))
         misses += int(sum(kernel.stats.cache_misses.values()))
     return {"cache_hits": hits, "cache_misses": misses}

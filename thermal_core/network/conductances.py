@@ -58,15 +58,16 @@ Kaye at the rotor speed, each half link ``2 h A`` (the two halves in series give
 and the end space (36, 37) by ``h = k1 (1 + k2 v^k3)`` at the rotor's peripheral speed
 (:mod:`thermal_core.motor.correlations`), air properties at the air node's temperature.
 
-Evaluation. The kernels of :data:`G_KERNELS` are the numpy reference. :func:`evaluate_conductances`
-takes the links whose conductance depends on neither speed nor temperature (conduction,
-fitted joints, contact, given, flank-flank) from a row computed once per link table
-(:attr:`LinkTable.plan`), and the convective links of the oil-air space (3, 5, 6, 9, 13,
-15, 17, 18, 20, 22), the faces to ambient (7, 30) and the rotating cylinders in air (2, 26,
-27) from the compiled kernels of :mod:`thermal_core.network.compiled`, which perform the
-same operations element by element (bitwise the same conductances, checked by
-``tests/unit/thermal_core/network/test_compiled.py``); the other types through their
-kernel.
+Evaluation. The kernels of :data:`G_KERNELS` are the numpy reference.
+:func:`evaluate_conductances` takes the links whose conductance depends on neither speed
+nor temperature (conduction, fitted joints, contact, given, flank-flank) from a row
+computed once per link table (:attr:`LinkTable.plan`), and the convective links of the
+oil-air space (3, 5, 6, 9, 13, 15, 17, 18, 20, 22), the faces to ambient (7, 30), the
+rotating cylinders in air (2, 26, 27) and the rollers to rings (11, 12) from the compiled
+kernels of :mod:`thermal_core.network.compiled`, which perform the same operations element
+by element (bitwise the same conductances where numpy's pow, exp and log are libm's,
+checked by ``tests/unit/thermal_core/network/test_compiled.py``); the other types (motor
+air gap and end space) through their kernel.
 """
 
 from __future__ import annotations
@@ -77,7 +78,10 @@ from functools import cached_property
 
 import numpy as np
 
-from thermal_core.correlations.bearing_conductance import G_bearing_rings_schaefer_1993
+from thermal_core.correlations.bearing_conductance import (
+    OMEGA_MIN_SCHAEFER,
+    G_bearing_rings_schaefer_1993,
+)
 from thermal_core.correlations.fin import G_fin_adiabatic_tip, G_fin_prescribed_tip
 from thermal_core.correlations.forced_convection import (
     h_forced_flat_plate_air,
@@ -102,6 +106,7 @@ from thermal_core.network.compiled import (
     air_face_conductances,
     mist_fields,
     oil_side_conductances,
+    ring_conductances,
     rotating_cylinder_air_h,
 )
 from thermal_core.network.types import ConnectionType
@@ -492,7 +497,7 @@ def evaluate_conductances(lt: LinkTable, st: ConductanceState) -> np.ndarray:
     steps = st.omega_shaft.shape[0]
     G = np.empty((steps, lt.m))
     G[:] = plan.static_row
-    if plan.oil is not None or plan.cylinders:
+    if plan.oil is not None or plan.cylinders or plan.rings is not None:
         omega = np.ascontiguousarray(st.omega_shaft, dtype=float)
     if plan.oil is not None:
         mp = st.mist
@@ -504,11 +509,19 @@ def evaluate_conductances(lt: LinkTable, st: ConductanceState) -> np.ndarray:
         forced = bool(np.any(u > 0))
         air_face_conductances(G, *plan.faces, T_node, T_amb, _c(np.broadcast_to(u, (steps,))),
                               forced)
-    for idx, pick, args, fin in plan.cylinders:
-        h = np.empty((steps, idx.size))
+    if plan.cylinders:
+        args, fins = plan.cylinders
+        h = np.empty((steps, args[0].size))
         rotating_cylinder_air_h(h, *args, omega, T_node, T_amb)
-        Gc = G_fin_adiabatic_tip(h, *fin) if pick < 0 else G_fin_prescribed_tip(h, *fin)[pick]
-        G[:, idx] = Gc
+        for cols, idx, pick, fin in fins:
+            if pick is None:
+                G[:, idx] = G_fin_adiabatic_tip(h[:, cols], *fin)
+            else:
+                pair = G_fin_prescribed_tip(h[:, cols], *fin)
+                for p, sel in enumerate(pick):
+                    G[:, idx[sel]] = pair[p][:, sel]
+    if plan.rings is not None:
+        ring_conductances(G, *plan.rings, omega)
     for t, idx in plan.generic:
         G[:, idx] = G_KERNELS[t](lt, st, idx)
     return G
@@ -530,6 +543,8 @@ _FACE_TYPES = {CT.HOUSING_AMBIENT: None, CT.MOUNTING_AMBIENT: "surface_emissivit
 #: Rotating cylinders in air: type -> (pick of the fin pair, -1: adiabatic tip; emissivity).
 _CYLINDER_TYPES = {CT.SHAFT_AMBIENT: (-1, None), CT.COUPLING_MACHINE: (0, "surface_emissivity"),
                    CT.COUPLING_AMBIENT: (1, "surface_emissivity")}
+#: Rollers to rings (Schäfer; both halves of the pair are equal).
+_RING_TYPES = (CT.ROLLER_INNER_RING, CT.ROLLER_OUTER_RING)
 
 
 @dataclass(frozen=True, eq=False)
@@ -539,7 +554,11 @@ class _Plan:
     static_row: np.ndarray    # (m,) conductance of the state-independent links, 0 elsewhere
     oil: tuple | None         # per-link arguments of ``oil_side_conductances``
     faces: tuple | None       # per-link arguments of ``air_face_conductances``
-    cylinders: tuple          # (idx, pick, kernel arguments, fin arguments) per type
+    cylinders: tuple          # (kernel arguments, fins): ``rotating_cylinder_air_h`` of all
+    #                           cylinder links; per fin kind (columns of h, links, pick:
+    #                           None adiabatic tip, else a boolean mask per half of the
+    #                           pi network, fin arguments)
+    rings: tuple | None       # per-link arguments of ``ring_conductances``
     generic: tuple            # (type, idx): through ``G_KERNELS``
 
 
@@ -557,7 +576,7 @@ def _emissivity(lt: LinkTable, field: str | None, idx: np.ndarray) -> np.ndarray
 
 def _make_plan(lt: LinkTable) -> _Plan:
     static_row = np.zeros(lt.m)
-    oil, faces, cylinders, generic = [], [], [], []
+    oil, faces, cylinders, rings, generic = [], [], [], [], []
     for t in np.unique(lt.type_id):
         t = ConnectionType(int(t))
         idx = np.flatnonzero(lt.type_id == t)
@@ -570,11 +589,9 @@ def _make_plan(lt: LinkTable) -> _Plan:
             faces.append((idx, _emissivity(lt, _FACE_TYPES[t], idx)))
         elif t in _CYLINDER_TYPES:
             pick, field = _CYLINDER_TYPES[t]
-            args = (_int(lt.shaft[idx]), _flt(lt.speed_factor[idx]), _flt(2 * lt.radius[idx]),
-                    _int(lt.surface_node[idx]), _emissivity(lt, field, idx))
-            fin = (lt.perimeter[idx], lt.k_a[idx], np.pi * lt.radius[idx] ** 2,
-                   lt.fin_length[idx])
-            cylinders.append((idx, pick, args, fin))
+            cylinders.append((idx, pick, _emissivity(lt, field, idx)))
+        elif t in _RING_TYPES:
+            rings.append(idx)
         else:
             generic.append((t, idx))
     oil_args = face_args = None
@@ -591,7 +608,30 @@ def _make_plan(lt: LinkTable) -> _Plan:
         idx, eps = idx[order], np.concatenate([e for _, e in faces])[order]
         face_args = (_int(idx), _int(lt.orientation[idx]), _flt(lt.char_length[idx]),
                      _int(lt.surface_node[idx]), _flt(eps), _flt(lt.area[idx]))
-    return _Plan(static_row, oil_args, face_args, tuple(cylinders), tuple(generic))
+    cylinder_args = ()
+    if cylinders:
+        idx = np.concatenate([i for i, _, _ in cylinders])
+        pick = np.concatenate([np.full(i.size, p) for i, p, _ in cylinders])
+        args = (_int(lt.shaft[idx]), _flt(lt.speed_factor[idx]), _flt(2 * lt.radius[idx]),
+                _int(lt.surface_node[idx]), _flt(np.concatenate([e for _, _, e in cylinders])))
+        fins = []
+        for prescribed in (False, True):  # adiabatic tip; prescribed tip, both halves
+            tip = (pick >= 0) if prescribed else (pick < 0)
+            if tip.any():
+                cols, links = np.flatnonzero(tip), idx[tip]
+                fin = (lt.perimeter[links], lt.k_a[links], np.pi * lt.radius[links] ** 2,
+                       lt.fin_length[links])
+                halves = tuple(pick[tip] == p for p in (0, 1)) if prescribed else None
+                fins.append((cols, links, halves, fin))
+        cylinder_args = (args, tuple(fins))
+    ring_args = None
+    if rings:
+        idx = np.concatenate(rings)
+        ring_args = (_int(idx), _int(lt.shaft[idx]), _flt(lt.n_rolling[idx]),
+                     _flt(lt.d_rolling[idx]), _flt(lt.d_inner_race[idx]),
+                     _flt(np.log(np.asarray(lt.d_rolling[idx], dtype=float))),
+                     float(OMEGA_MIN_SCHAEFER))
+    return _Plan(static_row, oil_args, face_args, cylinder_args, ring_args, tuple(generic))
 
 
 def _int(a) -> np.ndarray:

@@ -1,7 +1,8 @@
 """Compiled conductance kernels against the numpy correlations they replace.
 
 Random inputs over every branch (laminar and turbulent, faces up, down and vertical, hot and
-cold surfaces, zero air speed, zero shaft speed). On x86-64 without AVX-512 numpy's pow and
+cold surfaces, zero air speed, zero shaft speed), and evaluate_conductances against the
+numpy kernels of G_KERNELS on whole networks. On x86-64 without AVX-512 numpy's pow and
 exp are libm's and the kernels agree bit for bit; the assertions allow 1e-12 relative for
 numpy builds with SIMD versions of them.
 """
@@ -13,6 +14,10 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from thermal_core.correlations.bearing_conductance import (
+    OMEGA_MIN_SCHAEFER,
+    G_bearing_rings_schaefer_1993,
+)
 from thermal_core.correlations.fin import G_fin_adiabatic_tip
 from thermal_core.correlations.forced_convection import (
     h_forced_flat_plate_air,
@@ -224,6 +229,23 @@ def test_rotating_cylinder_kernel_matches_kreith_churchill_chu_and_radiation():
            G_fin_adiabatic_tip(want, P, k, np.pi * (D / 2) ** 2, L))
 
 
+def test_ring_kernel_matches_schaefer():
+    """Standstill (the 1 rad/s floor) and a negative radicand (clipped to 0) included."""
+    rng = _rng()
+    omega = _omega(rng)
+    n = LINKS
+    shaft, Z = rng.integers(0, 3, n), rng.integers(6, 20, n).astype(float)
+    D_w, d_i = rng.uniform(0.004, 0.03, n), rng.uniform(0.002, 0.12, n)
+    G = np.empty((STEPS, n))
+    K.ring_conductances(G, np.arange(n), shaft, Z, D_w, d_i, np.log(D_w), OMEGA_MIN_SCHAEFER,
+                        omega)
+    w = np.abs(omega[:, shaft])
+    want = G_bearing_rings_schaefer_1993(Z, D_w, d_i, w)
+    _close(G, want[0])
+    _close(G, want[1])
+    assert (want[0] == 0).any() and (w == 0).any()
+
+
 def _reference(lt, st):
     """Every type through its numpy kernel of ``G_KERNELS``."""
     G = np.zeros((st.omega_shaft.shape[0], lt.m))
@@ -268,7 +290,7 @@ def test_band_modes_still_replace_the_convective_links():
 def test_warmed_kernels_serve_a_network_without_new_compilation():
     K.warm_conductance_kernels()
     kernels = (K.oil_side_conductances, K.air_face_conductances, K.rotating_cylinder_air_h,
-               K.mist_fields, K.capacity_flow_rates)
+               K.ring_conductances, K.mist_fields, K.capacity_flow_rates)
     before = [len(k.signatures) for k in kernels]
     model = GearboxModel(load_gearbox("vw_id3_drive_unit"))
     ld = load_state(model, load_steps(CycleLoad("wltc3b"), model.gearbox))
