@@ -1,4 +1,4 @@
-"""Compiled conductance kernels of the temperature-dependent link types (numba).
+"""Compiled kernels of the state-dependent conductances, mist properties and capacity flows.
 
 The same formulas as the numpy correlations that the kernels of
 :data:`~thermal_core.network.conductances.G_KERNELS` call, fused into one loop over steps
@@ -23,11 +23,14 @@ evaluated once per element and no (steps x links) temporaries arise:
 
 Every operation is written in the order of the numpy function it replaces, with the same
 libm calls (``pow``, ``exp``; ``sqrt`` where numpy computes ``x ** 0.5`` as a square root
-and ``x * x`` where it squares), so that the conductances agree bit for bit with the numpy
-path (``tests/unit/thermal_core/network/test_compiled.py`` checks this on random inputs
-over every branch). The scalar helpers name the source of their formula; the public numpy
-functions (:mod:`thermal_core.correlations`, :mod:`thermal_core.properties.air`) remain the
-reference and are what the network export and ISO/TR 14179-2 call.
+and ``x * x`` where it squares), so that the results agree bit for bit with the numpy path
+where numpy's ``pow``, ``exp`` and ``log`` of float64 are libm's (x86-64 without AVX-512;
+numpy's SIMD versions on AVX-512 may differ in the last bits).
+``tests/unit/thermal_core/network/test_compiled.py`` compares them on random inputs over
+every branch (to 1e-12 relative). The scalar helpers name the source of their formula;
+the public numpy functions (:mod:`thermal_core.correlations`,
+:mod:`thermal_core.properties.air`) remain the reference and are what the network export
+and ISO/TR 14179-2 call.
 
 Compiled with ``@njit(cache=True)`` and numpy's error model (a division by zero gives inf or
 NaN as in numpy, no exception); :func:`warm_conductance_kernels` runs each kernel once
@@ -336,7 +339,7 @@ def ring_conductances(G, col, shaft, Z, D_w, d_i, log_D_w, omega_min,
     ``log_D_w`` = ln D_w."""
     for s in range(G.shape[0]):
         for j in range(col.size):
-            w = _npmax(abs(abs(omega[s, shaft[j]])), omega_min)
+            w = _npmax(abs(omega[s, shaft[j]]), omega_min)
             D = D_w[j]
             radicand = math.log(w * (d_i[j] + D) / 2000.0) + 7.0 - log_D_w[j]
             G[s, col[j]] = 2.0 * (Z[j] * 590.0 * D * D * math.sqrt(_npmax(radicand, 0.0)))

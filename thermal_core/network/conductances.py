@@ -178,9 +178,10 @@ class LinkTable:
 
     @cached_property
     def plan(self) -> _Plan:
-        """What :func:`evaluate_conductances` computes how, prepared once per link table:
-        the links of every type, the conductance row of the state-independent types and
-        the per-link parameters of the compiled kernels."""
+        """What :func:`evaluate_conductances` computes how, prepared once per link table
+        (whose arrays are not changed after the build): the links of every type, the
+        conductance row of the state-independent types and the per-link parameters of the
+        compiled kernels."""
         return _make_plan(self)
 
 
@@ -489,9 +490,9 @@ def evaluate_conductances(lt: LinkTable, st: ConductanceState) -> np.ndarray:
 
     One vectorised kernel per connection type present (:data:`G_KERNELS`), no loop over
     links; the state-independent types from the row of :attr:`LinkTable.plan`, the
-    convective types of the oil-air space, the faces to ambient and the rotating cylinders
-    in air through the compiled kernels of :mod:`thermal_core.network.compiled` (the same
-    numbers as their numpy kernels).
+    convective types of the oil-air space, the faces to ambient, the rotating cylinders in
+    air and the rollers to rings through the compiled kernels of
+    :mod:`thermal_core.network.compiled` (the same numbers as their numpy kernels).
     """
     plan = lt.plan
     steps = st.omega_shaft.shape[0]
