@@ -57,6 +57,17 @@ geometry are computed by the template and given (31-34, 38-40); the air gap (35)
 Kaye at the rotor speed, each half link ``2 h A`` (the two halves in series give ``h A``),
 and the end space (36, 37) by ``h = k1 (1 + k2 v^k3)`` at the rotor's peripheral speed
 (:mod:`thermal_core.motor.correlations`), air properties at the air node's temperature.
+
+Evaluation. The kernels of :data:`G_KERNELS` are the numpy reference.
+:func:`evaluate_conductances` takes the links whose conductance depends on neither speed
+nor temperature (conduction, fitted joints, contact, given, flank-flank) from a row
+computed once per link table (:attr:`LinkTable.plan`), and the convective links of the
+oil-air space (3, 5, 6, 9, 13, 15, 17, 18, 20, 22), the faces to ambient (7, 30), the
+rotating cylinders in air (2, 26, 27) and the rollers to rings (11, 12) from the compiled
+kernels of :mod:`thermal_core.network.compiled`, which perform the same operations element
+by element (bitwise the same conductances where numpy's pow, exp and log are libm's,
+checked by ``tests/unit/thermal_core/network/test_compiled.py``); the other types (motor
+air gap and end space) through their kernel.
 """
 
 from __future__ import annotations
@@ -67,7 +78,10 @@ from functools import cached_property
 
 import numpy as np
 
-from thermal_core.correlations.bearing_conductance import G_bearing_rings_schaefer_1993
+from thermal_core.correlations.bearing_conductance import (
+    OMEGA_MIN_SCHAEFER,
+    G_bearing_rings_schaefer_1993,
+)
 from thermal_core.correlations.fin import G_fin_adiabatic_tip, G_fin_prescribed_tip
 from thermal_core.correlations.forced_convection import (
     h_forced_flat_plate_air,
@@ -82,9 +96,22 @@ from thermal_core.correlations.rotating import (
     h_rotating_shaft_kreith,
     h_tooth_flank_mist,
 )
+from thermal_core.network.compiled import (
+    OIL_BEARING,
+    OIL_DISC,
+    OIL_FLANK,
+    OIL_HOUSING,
+    OIL_OIL,
+    OIL_SHAFT,
+    air_face_conductances,
+    mist_fields,
+    oil_side_conductances,
+    ring_conductances,
+    rotating_cylinder_air_h,
+)
 from thermal_core.network.types import ConnectionType
 from thermal_core.properties.air import air_properties
-from thermal_core.properties.mixture import MistProperties, mist_properties
+from thermal_core.properties.mixture import MistProperties, _check_fraction, mist_properties
 
 __all__ = [
     "LinkTable",
@@ -149,6 +176,14 @@ class LinkTable:
     def m(self) -> int:
         return int(self.type_id.size)
 
+    @cached_property
+    def plan(self) -> _Plan:
+        """What :func:`evaluate_conductances` computes how, prepared once per link table
+        (whose arrays are not changed after the build): the links of every type, the
+        conductance row of the state-independent types and the per-link parameters of the
+        compiled kernels."""
+        return _make_plan(self)
+
 
 @dataclass(frozen=True)
 class ConductanceState:
@@ -174,9 +209,17 @@ class ConductanceState:
     @cached_property
     def mist(self) -> MistProperties:
         """Mist properties of every oil space at every step, (steps, n_oil) each: evaluated
-        once per state and gathered per link (:func:`_mist`)."""
-        return mist_properties(self.alpha_oil, self.T_oil_K, self.rho_oil, self.nu_oil,
-                               self.k_oil, self.cp_oil)
+        once per state and gathered per link (:func:`_mist`); by the compiled
+        :func:`~thermal_core.network.compiled.mist_fields` (the operations of
+        :func:`~thermal_core.properties.mixture.mist_properties`) for 2-D states."""
+        args = (self.alpha_oil, self.T_oil_K, self.rho_oil, self.nu_oil, self.k_oil,
+                self.cp_oil)
+        a = np.asarray(self.alpha_oil)
+        if a.ndim != 2 or any(np.shape(x) != a.shape for x in args):
+            return mist_properties(*args)
+        _check_fraction(a)
+        return MistProperties(*mist_fields(*(np.ascontiguousarray(x, dtype=np.float64)
+                                             for x in args)))
 
 
 def _cond(L, ka, kb, A):
@@ -282,6 +325,14 @@ def convective_coefficients(lt: LinkTable, st: ConductanceState) -> dict[int, np
     return out
 
 
+def _static(kernel):
+    """Mark a kernel whose conductance depends on neither speed nor temperature (it is
+    evaluated once per link table by :func:`evaluate_conductances`)."""
+    kernel.state_independent = True
+    return kernel
+
+
+@_static
 def _G_conduction(lt, st, idx):
     return np.broadcast_to(_cond(lt.length[idx], lt.k_a[idx], lt.k_b[idx], lt.area[idx]),
                            (st.omega_shaft.shape[0], idx.size))
@@ -301,7 +352,7 @@ def _G_fitted(t: ConnectionType):
             R_body = 1.0 / _cond(lt.length[idx], lt.k_a[idx], lt.k_b[idx], A)
         return np.broadcast_to(1.0 / (1.0 / (h_fit * A) + R_body),
                                (st.omega_shaft.shape[0], idx.size))
-    return G
+    return _static(G)
 
 
 def _G_convective(t: ConnectionType):
@@ -348,11 +399,13 @@ def _G_coupling(pick: int):
     return G
 
 
+@_static
 def _G_contact(lt, st, idx):
     """Bolted or fitted boundary joint: ``h_contact A``."""
     return np.broadcast_to(lt.h_contact[idx] * lt.area[idx], (st.omega_shaft.shape[0], idx.size))
 
 
+@_static
 def _G_given(lt, st, idx):
     """The configured conductance of a link to an external node."""
     return np.broadcast_to(lt.given_conductance[idx], (st.omega_shaft.shape[0], idx.size))
@@ -392,6 +445,7 @@ def _G_rings(pick: int):
     return G
 
 
+@_static
 def _G_none(lt, st, idx):
     """Flank-flank: no heat path in this model (the mesh loss goes to both flanks)."""
     return np.zeros((st.omega_shaft.shape[0], idx.size))
@@ -435,11 +489,155 @@ def evaluate_conductances(lt: LinkTable, st: ConductanceState) -> np.ndarray:
     """Conductance of every link for every step, ``G[steps, m]`` [W/K].
 
     One vectorised kernel per connection type present (:data:`G_KERNELS`), no loop over
-    links.
+    links; the state-independent types from the row of :attr:`LinkTable.plan`, the
+    convective types of the oil-air space, the faces to ambient, the rotating cylinders in
+    air and the rollers to rings through the compiled kernels of
+    :mod:`thermal_core.network.compiled` (the same numbers as their numpy kernels).
     """
+    plan = lt.plan
     steps = st.omega_shaft.shape[0]
-    G = np.zeros((steps, lt.m))
-    for t in np.unique(lt.type_id):
-        idx = np.flatnonzero(lt.type_id == t)
-        G[:, idx] = G_KERNELS[ConnectionType(int(t))](lt, st, idx)
+    G = np.empty((steps, lt.m))
+    G[:] = plan.static_row
+    if plan.oil is not None or plan.cylinders or plan.rings is not None:
+        omega = np.ascontiguousarray(st.omega_shaft, dtype=float)
+    if plan.oil is not None:
+        mp = st.mist
+        oil_side_conductances(G, *plan.oil, omega, _c(mp.k), _c(mp.nu), _c(mp.Pr))
+    if plan.faces is not None or plan.cylinders:
+        T_node, T_amb = _c(st.T_node_K), _c(st.T_amb_K)
+    if plan.faces is not None:
+        u = np.asarray(st.air_speed, dtype=float)
+        forced = bool(np.any(u > 0))
+        air_face_conductances(G, *plan.faces, T_node, T_amb, _c(np.broadcast_to(u, (steps,))),
+                              forced)
+    if plan.cylinders:
+        args, fins = plan.cylinders
+        h = np.empty((steps, args[0].size))
+        rotating_cylinder_air_h(h, *args, omega, T_node, T_amb)
+        for cols, idx, pick, fin in fins:
+            if pick is None:
+                G[:, idx] = G_fin_adiabatic_tip(h[:, cols], *fin)
+            else:
+                pair = G_fin_prescribed_tip(h[:, cols], *fin)
+                for p, sel in enumerate(pick):
+                    G[:, idx[sel]] = pair[p][:, sel]
+    if plan.rings is not None:
+        ring_conductances(G, *plan.rings, omega)
+    for t, idx in plan.generic:
+        G[:, idx] = G_KERNELS[t](lt, st, idx)
     return G
+
+
+def _c(a) -> np.ndarray:
+    """A C-contiguous float64 array (the argument type of the compiled kernels)."""
+    return np.ascontiguousarray(a, dtype=np.float64)
+
+
+#: Model code of the compiled oil-side kernel per type.
+_OIL_CODES = {CT.SHAFT_OIL: OIL_SHAFT, CT.INNER_RING_OIL: OIL_DISC, CT.TOOTH_OIL: OIL_DISC,
+              CT.BODY_OIL: OIL_DISC, CT.FLANK_OIL: OIL_FLANK, CT.SEAL_OIL: OIL_BEARING,
+              CT.ROLLER_OIL: OIL_BEARING, CT.OUTER_RING_OIL: OIL_BEARING,
+              CT.OIL_HOUSING: OIL_HOUSING, CT.OIL_OIL: OIL_OIL}
+#: Faces in air to ambient: type -> emissivity of the link table's field (None: the
+#: housing's ``emissivity``).
+_FACE_TYPES = {CT.HOUSING_AMBIENT: None, CT.MOUNTING_AMBIENT: "surface_emissivity"}
+#: Rotating cylinders in air: type -> (pick of the fin pair, -1: adiabatic tip; emissivity).
+_CYLINDER_TYPES = {CT.SHAFT_AMBIENT: (-1, None), CT.COUPLING_MACHINE: (0, "surface_emissivity"),
+                   CT.COUPLING_AMBIENT: (1, "surface_emissivity")}
+#: Rollers to rings (Schäfer; both halves of the pair are equal).
+_RING_TYPES = (CT.ROLLER_INNER_RING, CT.ROLLER_OUTER_RING)
+
+
+@dataclass(frozen=True, eq=False)
+class _Plan:
+    """The prepared evaluation of a link table (see :func:`evaluate_conductances`)."""
+
+    static_row: np.ndarray    # (m,) conductance of the state-independent links, 0 elsewhere
+    oil: tuple | None         # per-link arguments of ``oil_side_conductances``
+    faces: tuple | None       # per-link arguments of ``air_face_conductances``
+    cylinders: tuple          # (kernel arguments, fins): ``rotating_cylinder_air_h`` of all
+    #                           cylinder links; per fin kind (columns of h, links, pick:
+    #                           None adiabatic tip, else a boolean mask per half of the
+    #                           pi network, fin arguments)
+    rings: tuple | None       # per-link arguments of ``ring_conductances``
+    generic: tuple            # (type, idx): through ``G_KERNELS``
+
+
+class _OneStep:
+    """The step count the state-independent kernels read (one step)."""
+
+    omega_shaft = np.zeros((1, 0))
+
+
+def _emissivity(lt: LinkTable, field: str | None, idx: np.ndarray) -> np.ndarray:
+    if field is None:
+        return np.full(idx.size, float(lt.emissivity))
+    return np.ascontiguousarray(getattr(lt, field)[idx], dtype=float)
+
+
+def _make_plan(lt: LinkTable) -> _Plan:
+    static_row = np.zeros(lt.m)
+    oil, faces, cylinders, rings, generic = [], [], [], [], []
+    for t in np.unique(lt.type_id):
+        t = ConnectionType(int(t))
+        idx = np.flatnonzero(lt.type_id == t)
+        kernel = G_KERNELS[t]
+        if getattr(kernel, "state_independent", False):
+            static_row[idx] = kernel(lt, _OneStep, idx)[0]
+        elif t in _OIL_CODES:
+            oil.append((idx, np.full(idx.size, _OIL_CODES[t], dtype=np.int64)))
+        elif t in _FACE_TYPES and np.isin(lt.orientation[idx], (0, 1, 2)).all():
+            faces.append((idx, _emissivity(lt, _FACE_TYPES[t], idx)))
+        elif t in _CYLINDER_TYPES:
+            pick, field = _CYLINDER_TYPES[t]
+            cylinders.append((idx, pick, _emissivity(lt, field, idx)))
+        elif t in _RING_TYPES:
+            rings.append(idx)
+        else:
+            generic.append((t, idx))
+    oil_args = face_args = None
+    if oil:
+        idx = np.concatenate([i for i, _ in oil])
+        code = np.concatenate([c for _, c in oil])
+        oil_args = (_int(idx), code, _int(lt.shaft[idx]), _flt(lt.speed_factor[idx]),
+                    _flt(lt.radius[idx]), _flt(lt.char_length[idx]), _int(lt.oil[idx]),
+                    _flt(lt.area[idx]), _flt(lt.length[idx]), float(lt.bearing_oil_constant),
+                    float(H_MIN_OIL_W_PER_M2K), float(SPLASH_VELOCITY_FACTOR))
+    if faces:
+        idx = np.concatenate([i for i, _ in faces])
+        order = np.argsort(lt.surface_node[idx], kind="stable")  # faces of a node together
+        idx, eps = idx[order], np.concatenate([e for _, e in faces])[order]
+        face_args = (_int(idx), _int(lt.orientation[idx]), _flt(lt.char_length[idx]),
+                     _int(lt.surface_node[idx]), _flt(eps), _flt(lt.area[idx]))
+    cylinder_args = ()
+    if cylinders:
+        idx = np.concatenate([i for i, _, _ in cylinders])
+        pick = np.concatenate([np.full(i.size, p) for i, p, _ in cylinders])
+        args = (_int(lt.shaft[idx]), _flt(lt.speed_factor[idx]), _flt(2 * lt.radius[idx]),
+                _int(lt.surface_node[idx]), _flt(np.concatenate([e for _, _, e in cylinders])))
+        fins = []
+        for prescribed in (False, True):  # adiabatic tip; prescribed tip, both halves
+            tip = (pick >= 0) if prescribed else (pick < 0)
+            if tip.any():
+                cols, links = np.flatnonzero(tip), idx[tip]
+                fin = (lt.perimeter[links], lt.k_a[links], np.pi * lt.radius[links] ** 2,
+                       lt.fin_length[links])
+                halves = tuple(pick[tip] == p for p in (0, 1)) if prescribed else None
+                fins.append((cols, links, halves, fin))
+        cylinder_args = (args, tuple(fins))
+    ring_args = None
+    if rings:
+        idx = np.concatenate(rings)
+        ring_args = (_int(idx), _int(lt.shaft[idx]), _flt(lt.n_rolling[idx]),
+                     _flt(lt.d_rolling[idx]), _flt(lt.d_inner_race[idx]),
+                     _flt(np.log(np.asarray(lt.d_rolling[idx], dtype=float))),
+                     float(OMEGA_MIN_SCHAEFER))
+    return _Plan(static_row, oil_args, face_args, cylinder_args, ring_args, tuple(generic))
+
+
+def _int(a) -> np.ndarray:
+    return np.ascontiguousarray(a, dtype=np.int64)
+
+
+def _flt(a) -> np.ndarray:
+    return np.ascontiguousarray(a, dtype=np.float64)
