@@ -16,10 +16,11 @@ the ``paper`` diagonal also through ``h``). The time loop keeps the factors of t
 :data:`_FACTOR_SLOTS` distinct (row, ``h``) pairs and a step whose row and bitwise-equal
 ``h`` are those of a kept factor solves with it instead of assembling and factorising
 again: the same operations on the same numbers give the same factor, so the result is
-bitwise that of refactorising. Two slots because a step of 1 s split into 3 substeps on
-the grid ``t_k + j/3`` (:func:`thermal_core.coupling.fine_grid`) has step sizes
-``(a, b, a)`` that differ in the last bit from ``t_k = 2 s`` on (a third of a power of two
-is no multiple of the grid's spacing), so the third substep finds the first one's factor.
+bitwise that of refactorising. With ``substeps`` > 1 every substep of an input step is
+stepped by the input step's length over ``substeps`` (not by the differences of the grid
+points inside, which for a 1 s step on ``t_k + j/3``, :func:`thermal_core.coupling.fine_grid`,
+differ in their last bits as ``(a, b, a)``), so an input step factorises once. Two slots,
+so that grids whose step sizes alternate keep both factors.
 
 Every function is compiled with ``@njit(cache=True)``; the helpers of the time loop also with
 ``inline="always"``, so that the loop compiles to one function without per-step calls. The
@@ -496,10 +497,10 @@ def _transient_kernel(method, t, C, T0, la, lb, G2, ff, ft, CD2, P2, c2, r2, X2,
     """The whole time loop of one method; fills the output arrays in place.
 
     Solver step ``k`` takes row ``k // sub`` of the per-step inputs (``sub`` solver steps
-    per input step). With ``reuse`` a step whose matrix inputs (row and bitwise-equal step
-    size) are those of a kept factor skips assembly and factorisation (:func:`_factor_slot`;
-    bitwise the same result). ``info`` = (status, step, node of a bad pivot,
-    factorisations done).
+    per input step, each of the input step's length / ``sub``). With ``reuse`` a step
+    whose matrix inputs (row and bitwise-equal step size) are those of a kept factor
+    skips assembly and factorisation (:func:`_factor_slot`; bitwise the same result).
+    ``info`` = (status, step, node of a bad pivot, factorisations done).
     """
     n = C.shape[0]
     fac = (perm, sptr, sidx, upd, dgo, lp, fp)
@@ -526,8 +527,10 @@ def _transient_kernel(method, t, C, T0, la, lb, G2, ff, ft, CD2, P2, c2, r2, X2,
     e_fix = 0.0
     n_out = 0
     for k in range(t.shape[0] - 1):
-        h = t[k + 1] - t[k]
         r = k // sub
+        # substeps of an input step: its length split evenly, the same h for each (the
+        # differences of the grid points differ in their last bits and would refactorise)
+        h = t[k + 1] - t[k] if sub == 1 else (t[(r + 1) * sub] - t[r * sub]) / sub
         _step_sources(r, P2, c2, r2, X2, T, fx, q, src)
         g = _row(G2, r)
         cd = _row(CD2, r)

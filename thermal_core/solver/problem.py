@@ -255,7 +255,9 @@ class NetworkProblem:
         Solver steps per input step (default 1), a divisor of ``steps``: solver step ``k``
         uses row ``k // substeps`` of every per-step input, so the per-step arrays have
         ``rows = steps / substeps`` rows (a load step split into equal solver substeps
-        carries its inputs once).
+        carries its inputs once). Each substep is stepped by the input step's length over
+        ``substeps``; the grid points inside an input step mark the outputs and the ambient
+        only (their differences may differ from it in the last bits).
 
     Notes
     -----

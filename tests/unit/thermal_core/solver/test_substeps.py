@@ -81,6 +81,27 @@ def _assert_bitwise(a, b):
         assert getattr(a, f) == getattr(b, f), f
 
 
+def _assert_round_off(a, b, rtol=1e-13):
+    """Equal to round-off: every array within ``rtol`` of its largest magnitude."""
+    for f in _RESULT_ARRAYS:
+        x, y = getattr(a, f), getattr(b, f)
+        assert x.shape == y.shape, f
+        assert np.max(np.abs(x - y)) <= rtol * max(np.max(np.abs(x)), 1.0), f
+    for f in _RESULT_FLOATS:
+        scale = max(abs(a.loss_energy_J), 1.0)
+        assert abs(getattr(a, f) - getattr(b, f)) <= rtol * scale, f
+
+
+def _h(pb, k):
+    """The step size of solver step ``k`` as the time loop takes it: the grid difference,
+    or with substeps the input step's length over ``substeps``."""
+    s = pb.substeps
+    if s == 1:
+        return pb.time_s[k + 1] - pb.time_s[k]
+    r = k // s
+    return (pb.time_s[(r + 1) * s] - pb.time_s[r * s]) / s
+
+
 def _expected_factorisations(pb, slots=_FACTOR_SLOTS):
     """The factorisations of the time loop's rule, worked out in Python: the factors of the
     last ``slots`` distinct (matrix row, h) pairs are kept, the least recently used one is
@@ -89,7 +110,7 @@ def _expected_factorisations(pb, slots=_FACTOR_SLOTS):
                   for k in _PER_STEP if k != "power_ref_C")
     keys, used, count = [], [], 0
     for k in range(pb.steps):
-        key = (pb.input_row(k) if varying else 0, pb.time_s[k + 1] - pb.time_s[k])
+        key = (pb.input_row(k) if varying else 0, _h(pb, k))
         if key in keys:
             used[keys.index(key)] = k
             continue
@@ -105,7 +126,10 @@ def _expected_factorisations(pb, slots=_FACTOR_SLOTS):
 
 @pytest.mark.parametrize("method", sorted(METHODS))
 @pytest.mark.parametrize("sub", [2, 3, 4])
-def test_rows_per_input_step_solve_bitwise_like_repeated_rows(method, sub):
+def test_rows_per_input_step_solve_like_repeated_rows(method, sub):
+    """Bitwise where the substeps of a 1 s step lie exactly on the grid (1/2, 1/4 s); with
+    3 substeps the repeated form steps by the grid differences (which differ in their last
+    bits), the substep form by 1/3 s each: equal to round-off."""
     pb = _network()
     rows = _split(pb, sub, repeat=False)
     rep = _split(pb, sub, repeat=True)
@@ -114,23 +138,27 @@ def test_rows_per_input_step_solve_bitwise_like_repeated_rows(method, sub):
     net = prepare(rows)
     a = net.solve_transient(rows, method, output_every=sub)
     b = net.solve_transient(rep, method, output_every=sub)
-    _assert_bitwise(a, b)
+    if sub == 3:
+        _assert_round_off(a, b)
+    else:
+        _assert_bitwise(a, b)
     # the repeated form has a new row in every step: one factorisation per step
     assert b.factorisations == rep.steps
     assert a.factorisations == _expected_factorisations(rows) < rows.steps
 
 
-def test_three_substeps_of_a_second_reuse_the_first_substeps_factor():
-    """On ``t_k + j/3`` the substeps of a 1 s step from t_k >= 2 s differ in the last bit as
-    (a, b, a): the third finds the first one's factor (two kept factors), one in three is
-    saved; only the steps from 0 and 1 s have two equal substeps in a row (a, a, c)."""
+def test_three_substeps_of_a_second_share_one_factor():
+    """On ``t_k + j/3`` the grid differences of a 1 s step differ in their last bits
+    ((a, b, a) from t_k >= 2 s): stepped by them, two in three substeps would factorise.
+    The time loop steps every substep by the input step's length / 3 instead: one
+    factorisation per input step."""
     rows = _split(_network(), 3, repeat=False)
     h = np.diff(rows.time_s).reshape(-1, 3)
     assert np.all(h[2:, 0] == h[2:, 2]) and not np.any(h[2:, 0] == h[2:, 1])
-    assert np.all(h[:2, 0] == h[:2, 1]) and not np.any(h[:, 1] == h[:, 2])
+    assert len({_h(rows, k) for k in range(3, 6)}) == 1
     res = solve_transient(rows)
-    assert res.factorisations == 2 * rows.input_steps
-    assert _expected_factorisations(rows, slots=1) == rows.steps - 2  # the last factor only
+    assert res.factorisations == rows.input_steps
+    assert _expected_factorisations(rows, slots=1) == rows.input_steps
 
 
 @pytest.mark.parametrize("method", sorted(METHODS))
