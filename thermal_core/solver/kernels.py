@@ -60,6 +60,7 @@ _FACTOR_SLOTS = 2
 
 __all__ = [
     "_FACTOR_SLOTS",
+    "_advance",
     "_assemble",
     "_assemble_factor_solve",
     "_energy_terms",
@@ -489,6 +490,20 @@ def _write_output(j, T, src, q, qa, T_out, P_out, QA_out):  # pragma: no cover -
     QA_out[j] = qa
 
 
+@njit(cache=True, inline="always")
+def _advance(stored, T, T1, C, fx, peak, peak_t, t1):  # pragma: no cover - compiled
+    """Move the state to ``T1`` (at ``t1``) and keep the peaks; returns ``stored`` plus the
+    heat stored in the free nodes over the step [J] (added node by node)."""
+    for i in range(T.shape[0]):
+        if not fx[i]:
+            stored += C[i] * (T1[i] - T[i])
+        T[i] = T1[i]
+        if T[i] > peak[i]:
+            peak[i] = T[i]
+            peak_t[i] = t1
+    return stored
+
+
 @njit(cache=True)
 def _transient_kernel(method, t, C, T0, la, lb, G2, ff, ft, CD2, P2, c2, r2, X2, TA, sub,
                       perm, sptr, sidx, upd, dgo, lp, fp, bl, bf, bs, fixed_ids, out_at,
@@ -507,24 +522,20 @@ def _transient_kernel(method, t, C, T0, la, lb, G2, ff, ft, CD2, P2, c2, r2, X2,
     bnd = (bl, bf, bs, fixed_ids)
     fa = np.zeros((_FACTOR_SLOTS, n + 2 * sptr[n]))  # factor storage of the kept factors
     slot_key = np.full(_FACTOR_SLOTS, -1, dtype=np.int64)
-    slot_h = np.zeros(_FACTOR_SLOTS)
-    slot_used = np.full(_FACTOR_SLOTS, -1, dtype=np.int64)
+    slot_used, slot_h = slot_key.copy(), np.zeros(_FACTOR_SLOTS)
     rhs, w, frc = np.empty(n), np.empty(n), np.empty(n)
     # the matrix changes with the row only if one of its inputs varies per step
     varying = max(G2.shape[0], CD2.shape[0], P2.shape[0], c2.shape[0], X2.shape[0]) > 1
     n_fact = 0
     T = T0.copy()
-    T1, Tg, F, Fg = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
-    src, q = np.empty(n), np.empty(n)
+    T1, Tg, F, Fg, src, q = (np.empty(n), np.empty(n), np.empty(n), np.empty(n),
+                             np.empty(n), np.empty(n))
     capdiag, heff, decay, ln = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
     fx = np.zeros(n, dtype=np.bool_)
     acc = (np.zeros(3), np.zeros(3), np.zeros(3))
     acc2 = acc[2]
     de = np.zeros(3)
-    e_loss = 0.0
-    e_store = 0.0
-    e_amb = 0.0
-    e_fix = 0.0
+    energy[:] = 0.0  # accumulated: losses, stored, to ambient, to prescribed [J]
     n_out = 0
     for k in range(t.shape[0] - 1):
         r = k // sub
@@ -532,22 +543,18 @@ def _transient_kernel(method, t, C, T0, la, lb, G2, ff, ft, CD2, P2, c2, r2, X2,
         # differences of the grid points differ in their last bits and would refactorise)
         h = t[k + 1] - t[k] if sub == 1 else (t[(r + 1) * sub] - t[r * sub]) / sub
         _step_sources(r, P2, c2, r2, X2, T, fx, q, src)
-        g = _row(G2, r)
-        cd = _row(CD2, r)
+        g, cd = _row(G2, r), _row(CD2, r)
         ins = (fx, src, q, la, lb, g, ff, ft, cd)
         slot, refactor = _factor_slot(r if varying else 0, h, k, reuse, slot_key, slot_h,
                                       slot_used)
-        if refactor:
-            n_fact += 1
+        n_fact += refactor
         ws = (fa[slot], rhs, w, frc)  # a, rhs, w, frc
-        ta0 = TA[k]
-        ta1 = TA[k + 1]
+        ta0, ta1 = TA[k], TA[k + 1]
         if k == 0:  # first output: state at t0 with the inputs of step 0
             _flux(F, T, ta0, fx, src, q, la, lb, g, ff, ft, cd, False, acc[0])
             _write_output(0, T, src, q, acc[0][1], T_out, P_out, QA_out)
-            for i in range(n):
-                peak[i] = T[i]
-                peak_t[i] = t[0]
+            peak[:] = T
+            peak_t[:] = t[0]
             n_out = 1
         if method == 0:  # TR-BDF2
             ta_end = ta1
@@ -561,31 +568,17 @@ def _transient_kernel(method, t, C, T0, la, lb, G2, ff, ft, CD2, P2, c2, r2, X2,
             bad = _paper_step(h, ta_end, C, T, T1, ins, fac, bnd, ws, F, capdiag, heff, decay,
                               ln, acc2, de, refactor)
         if bad >= 0:
-            info[0] = _BAD_PIVOT
-            info[1] = k
-            info[2] = perm[bad]
-            info[3] = n_fact
+            info[0], info[1], info[2], info[3] = _BAD_PIVOT, k, perm[bad], n_fact
             return
-        e_loss += de[0]
-        e_amb += de[1]
-        e_fix += de[2]
-
-        for i in range(n):
-            if not fx[i]:
-                e_store += C[i] * (T1[i] - T[i])
-            T[i] = T1[i]
-            if T[i] > peak[i]:
-                peak[i] = T[i]
-                peak_t[i] = t[k + 1]
+        energy[0] += de[0]
+        energy[2] += de[1]
+        energy[3] += de[2]
+        energy[1] = _advance(energy[1], T, T1, C, fx, peak, peak_t, t[k + 1])
         if n_out < out_at.shape[0] and out_at[n_out] == k + 1:
             if method == 2:
                 _flux(Fg, T, ta_end, fx, src, q, la, lb, g, ff, ft, cd, False, acc2)
             _write_output(n_out, T, src, q, acc2[1], T_out, P_out, QA_out)
             n_out += 1
 
-    energy[0] = e_loss
-    energy[1] = e_store
-    energy[2] = e_amb
-    energy[3] = e_fix
     info[0] = _OK
     info[3] = n_fact
