@@ -94,6 +94,16 @@ def free_width(z: np.ndarray, discs: np.ndarray, annuli: np.ndarray,
     box : tuple, optional
         The sump's cavity box ``(k, x0, x1, z0, z1)`` in this slab [m].
     """
+    w = _disc_union(z, discs, box)
+    if len(annuli):
+        w = w - _annulus_solid(z, annuli).sum(axis=1)
+    return np.maximum(w, 0.0)
+
+
+def _disc_union(z: np.ndarray, discs: np.ndarray, box=None) -> np.ndarray:
+    """Length of the union of the chords of the cavity discs (G, 3) and of the box
+    ``(k, x0, x1, z0, z1)`` at heights ``z`` (N,) [m]: :func:`free_width` without the
+    element annuli."""
     dz = z[:, None] - discs[None, :, 1]
     hw = np.sqrt(np.maximum(discs[None, :, 2] ** 2 - dz * dz, 0.0))
     inside = np.abs(dz) < discs[None, :, 2]
@@ -104,13 +114,15 @@ def free_width(z: np.ndarray, discs: np.ndarray, annuli: np.ndarray,
         inb = ((z > z0) & (z < z1))[:, None]
         a = np.hstack([a, np.where(inb, x0, np.inf)])
         b = np.hstack([b, np.where(inb, x1, -np.inf)])
-    w = union_length(a, b)
-    if len(annuli):
-        dze = z[:, None] - annuli[None, :, 1]
-        chords = _chord(annuli[None, :, 3], dze) - _chord(annuli[None, :, 2], dze)
-        solid = annuli[None, :, 4] * chords
-        w = w - solid.sum(axis=1)
-    return np.maximum(w, 0.0)
+    return union_length(a, b)
+
+
+def _annulus_solid(z: np.ndarray, annuli: np.ndarray) -> np.ndarray:
+    """Solid width (N, K) of every element annulus ``(x, z, r_in, r_out, fill)`` at heights
+    ``z`` (N,): its fill times the difference of its outer and inner chords [m]."""
+    dze = z[:, None] - annuli[None, :, 1]
+    chords = _chord(annuli[None, :, 3], dze) - _chord(annuli[None, :, 2], dze)
+    return annuli[None, :, 4] * chords
 
 
 def _slab_layout(slab, centers: np.ndarray, fills: dict) -> tuple | None:
@@ -141,9 +153,13 @@ def free_widths(z: np.ndarray, slabs: list, centers: np.ndarray,
     """:func:`free_width` at heights ``z`` (N,) of every slab with a present group, by slab
     index [m].
 
-    Slabs with the same discs, annuli and box share one evaluation (as :func:`free_width`
-    evaluates one slab), and only the heights inside a disc or the box are evaluated (the
-    width is zero elsewhere)."""
+    Each distinct sub-problem is evaluated once: the union of the disc and box chords per
+    distinct set of discs and box, and only at the heights inside a disc or the box (the
+    width is zero elsewhere); the solid width of every distinct element annulus at all
+    heights. Each slab's width is then its union minus the row sums of its annuli's solid
+    widths, the same operations on the same numbers as :func:`free_width` of the slab
+    alone."""
+    z = np.asarray(z, dtype=float)
     layouts: dict[tuple, tuple] = {}
     slab_layout: dict[int, tuple] = {}
     for i, s in enumerate(slabs):
@@ -153,12 +169,28 @@ def free_widths(z: np.ndarray, slabs: list, centers: np.ndarray,
         key = tuple((a.shape, a.tobytes()) if a is not None else None for a in lay)
         layouts.setdefault(key, lay)
         slab_layout[i] = key
-    width = {}
+    unions: dict[tuple, tuple] = {}  # (discs, box) -> (heights, union there)
+    ann_col: dict[bytes, int] = {}   # annulus -> column of ``ann_rows``
+    ann_rows = []
     for key, (discs, ann, rect) in layouts.items():
-        rows = _active(z, discs, rect)
+        dkey = (key[0], key[2])
+        if dkey not in unions:
+            rows = _active(z, discs, rect)
+            box = None if rect is None else (0, *rect)
+            unions[dkey] = rows, _disc_union(z[rows], discs, box)
+        for a in ann:
+            ann_col.setdefault(a.tobytes(), len(ann_rows))
+            if len(ann_col) > len(ann_rows):
+                ann_rows.append(a)
+    solid = _annulus_solid(z, np.array(ann_rows).reshape(-1, 5))
+    width = {}
+    for key, (_, ann, _) in layouts.items():
+        rows, w = unions[(key[0], key[2])]
+        if len(ann):
+            cols = [ann_col[a.tobytes()] for a in ann]
+            w = w - np.ascontiguousarray(solid[np.ix_(rows, cols)]).sum(axis=1)
         width[key] = np.zeros(len(z))
-        box = None if rect is None else (0, *rect)
-        width[key][rows] = free_width(z[rows], discs, ann, box)
+        width[key][rows] = np.maximum(w, 0.0)
     return {i: width[k] for i, k in slab_layout.items()}
 
 

@@ -172,6 +172,37 @@ def test_free_widths_of_many_slabs_equal_each_slab_alone():
     assert np.all(widths[0][low] == 0.0) and widths[2][low].max() > 0.1
 
 
+def test_free_widths_with_shared_discs_and_annuli_equal_each_slab_alone():
+    """Random slabs sharing disc sets and annuli (up to 12 annuli, a sum long enough to be
+    pairwise): the widths from the shared unions and annulus columns are bitwise those of
+    :func:`free_width` of every slab alone."""
+    rng = np.random.default_rng(11)
+    centers = np.array([[0.0, 0.0], [0.08, 0.03], [0.03, 0.1]])
+    fills = {40 + k: float(f) for k, f in enumerate(rng.uniform(0.1, 1.0, 12))}
+    lo, hi = rng.uniform(0.005, 0.02, 12), rng.uniform(0.021, 0.04, 12)
+    slabs = []
+    for j in range(30):
+        present = rng.random(3) < 0.8
+        present[j % 3] = True
+        rc = np.array([0.06, 0.05, 0.045]) + 0.003 * rng.integers(0, 2, 3)
+        k = int(rng.integers(0, 13))
+        ids = rng.choice(12, size=k, replace=False)
+        box = (0, -0.05, 0.07, -0.1, -0.01) if rng.random() < 0.3 else None
+        slabs.append(Slab(0.0, 0.01, present, rc, rc + 0.005, np.arange(10, 13),
+                          np.arange(20, 23), np.zeros(3), np.zeros(3), ids % 3, lo[ids],
+                          hi[ids], 40 + ids, box, box))
+    z = np.linspace(-0.11, 0.16, 257)
+    widths = free_widths(z, slabs, centers, fills)
+    for i, w in widths.items():
+        s = slabs[i]
+        pres = np.flatnonzero(s.present)
+        keep = s.present[s.iv_group]
+        ann = np.column_stack([centers[s.iv_group[keep]], s.iv_lo[keep], s.iv_hi[keep],
+                               [fills[int(e)] for e in s.iv_id[keep]]]).reshape(-1, 5)
+        alone = free_width(z, np.column_stack([centers[pres], s.rc[pres]]), ann, s.cbox)
+        assert np.array_equal(w, alone), i
+
+
 def test_free_volume_below_equals_the_full_table(geo):
     from thermal_core.geometry.sump import free_volume_below
 
