@@ -112,33 +112,48 @@ def classify(slab: Slab | None, centers: np.ndarray, pts: np.ndarray):
     return SlabStack([slab], centers).classify(np.zeros(n, dtype=np.int64), pts)
 
 
-def curves(slab: Slab | None, centers: np.ndarray):
-    """Circles ``(group, r)`` and lines ``(nx, nz, s)`` bounding the regions of a slab."""
+def curves(slab: Slab | None, centers: np.ndarray, memo: dict | None = None):
+    """Circles ``(group, r)`` and lines ``(nx, nz, s)`` bounding the regions of a slab.
+
+    ``memo``: a dict shared by the slabs of one set of ``centers``, which keeps the axis
+    distance of every pair of groups and the quantised split line of every pair and pair
+    of weights (each computed once, with the same values)."""
     circ: set[tuple[int, float]] = set()
     lines: set[tuple[float, float, float]] = set()
     if slab is None:
         return circ, lines
     from thermal_core.geometry.cells import radical_line
 
-    for gi in np.flatnonzero(slab.present):
-        circ.add((int(gi), float(slab.rc[gi])))
-        circ.add((int(gi), float(slab.ro[gi])))
-    for gi, lo, hi in zip(slab.iv_group, slab.iv_lo, slab.iv_hi, strict=True):
+    memo = {} if memo is None else memo
+    pres = np.flatnonzero(slab.present).tolist()
+    rc, ro = slab.rc.tolist(), slab.ro.tolist()
+    for gi in pres:
+        circ.add((gi, rc[gi]))
+        circ.add((gi, ro[gi]))
+    for gi, lo, hi in zip(slab.iv_group.astype(np.int64).tolist(), slab.iv_lo.tolist(),
+                          slab.iv_hi.tolist(), strict=True):
         if lo > 0.0:
-            circ.add((int(gi), float(lo)))
-        circ.add((int(gi), float(hi)))
-    pres = np.flatnonzero(slab.present)
+            circ.add((gi, lo))
+        circ.add((gi, hi))
+    weights = ((rc, slab.w_oil.tolist()), (ro, slab.w_seg.tolist()))
     for a in range(len(pres)):
         for b in range(a + 1, len(pres)):
             i, j = pres[a], pres[b]
-            d = float(np.hypot(*(centers[j] - centers[i])))
-            for rr, w in ((slab.rc, slab.w_oil), (slab.ro, slab.w_seg)):
+            d = memo.get((i, j))
+            if d is None:
+                d = memo[(i, j)] = float(np.hypot(*(centers[j] - centers[i])))
+            for rr, w in weights:
                 if d < rr[i] + rr[j]:
-                    nrm, s = radical_line(centers[i], centers[j], w[i], w[j])
-                    # quantised so that coinciding splits are one line
-                    q = tol.quantum
-                    lines.add((round(float(nrm[0]) / q) * q, round(float(nrm[1]) / q) * q,
-                               round(float(s) / q) * q))
+                    key = (i, j, w[i], w[j])
+                    line = memo.get(key)
+                    if line is None:
+                        nrm, s = radical_line(centers[i], centers[j], w[i], w[j])
+                        # quantised so that coinciding splits are one line
+                        q = tol.quantum
+                        line = memo[key] = (round(float(nrm[0]) / q) * q,
+                                            round(float(nrm[1]) / q) * q,
+                                            round(float(s) / q) * q)
+                    lines.add(line)
     for _, x0, x1, z0, z1 in slab.boxes:
         lines.update({(1.0, 0.0, float(x0)), (1.0, 0.0, float(x1)), (0.0, 1.0, float(z0)),
                       (0.0, 1.0, float(z1))})
@@ -340,7 +355,8 @@ def _curve_sets(slabs: list[Slab], centers) -> tuple[list, np.ndarray]:
     """The distinct curve sets of the slabs and of the slab planes (the union of the two
     slabs' curves; the ends have the one slab's) and the set index of every job (the
     slabs, then the planes)."""
-    per_slab = [curves(s, centers) for s in slabs]
+    memo: dict = {}
+    per_slab = [curves(s, centers, memo) for s in slabs]
     ends = [(set(), set())]
     below, above = ends + per_slab, per_slab + ends
     jobs = per_slab + [(a[0] | b[0], a[1] | b[1]) for a, b in zip(below, above, strict=True)]

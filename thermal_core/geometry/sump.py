@@ -311,9 +311,9 @@ class OilSump:
         live = [i for i, s in enumerate(self.slabs) if s.present.any()]
         if not live:
             return {}
-        sets, index, slab_set = [], {}, []
+        sets, index, slab_set, memo = [], {}, [], {}
         for i in live:
-            circ, lines = curves(self.slabs[i], c)
+            circ, lines = curves(self.slabs[i], c, memo)
             lines = set(lines) | {(0.0, 1.0, level)}
             key = (frozenset(circ), frozenset(lines))
             if key not in index:
