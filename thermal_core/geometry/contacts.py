@@ -47,7 +47,7 @@ import numpy as np
 import pandas as pd
 
 from thermal_core.geometry.elements import TOOTH_SOLID_FRACTION, mesh_contact_area
-from thermal_core.geometry.rows import unique_rows
+from thermal_core.geometry.rows import records, unique_rows
 from thermal_core.geometry.tolerance import tol
 
 __all__ = [
@@ -253,7 +253,7 @@ def _mixed(registry, i: int) -> float | None:
 def _add_arrangement_rows(rows: dict, dropped: list, agg: pd.DataFrame, registry,
                           elements) -> None:
     """Rows of the Table 2 pairs among the arrangement contacts; the others to ``dropped``."""
-    for r in agg.itertuples(index=False):
+    for r in records(agg):
         ia, ib, area = int(r.a), int(r.b), float(r.area_m2)
         na, nb = registry[ia], registry[ib]
         roles = (_role(na), _role(nb))
@@ -405,18 +405,25 @@ def _describe(t: pd.DataFrame, registry, centroids, wall: float, gearbox) -> pd.
     return pd.DataFrame({c: [v[i] for i in order] for c, v in cols.items()})
 
 
-def contacts_by_node(table: pd.DataFrame) -> dict[str, list[dict]]:
+def contacts_by_node(table: pd.DataFrame, columns=None) -> dict[str, list[dict]]:
     """Rows of the contact table per node name, each seen from that node.
 
-    Every entry is the row as a dict plus ``other``, ``other_kind``, ``other_role`` and
-    ``other_body`` (the node on the other side).
+    Every entry is the row as a dict (of the ``columns``, default all) plus ``other``,
+    ``other_kind``, ``other_role`` and ``other_body`` (the node on the other side), in the
+    order of the rows, the row's ``a`` side before its ``b`` side.
     """
     out: dict[str, list[dict]] = {}
-    cols = list(table.columns)
-    for vals in zip(*(table[c].tolist() for c in cols), strict=True):
+    cols = list(table.columns) if columns is None else list(columns)
+    side = {f"{k}_{s}": table[f"{k}_{s}"].tolist() for k in ("node", "kind", "role", "body")
+            for s in "ab"}
+    ends = [(me, [side[f"node_{me}"], side[f"node_{you}"], side[f"kind_{you}"],
+                  side[f"role_{you}"], side[f"body_{you}"]]) for me, you in (("a", "b"),
+                                                                              ("b", "a"))]
+    data = [table[c].tolist() for c in cols]
+    for i, vals in enumerate(zip(*data, strict=True) if data else ((),) * len(table)):
         r = dict(zip(cols, vals, strict=True))
-        for me, you in (("a", "b"), ("b", "a")):
-            d = dict(r, other=r[f"node_{you}"], other_kind=r[f"kind_{you}"],
-                     other_role=r[f"role_{you}"], other_body=r[f"body_{you}"])
-            out.setdefault(r[f"node_{me}"], []).append(d)
+        for _, (me, you, kind, role, body) in ends:
+            d = dict(r, other=you[i], other_kind=kind[i], other_role=role[i],
+                     other_body=body[i])
+            out.setdefault(me[i], []).append(d)
     return out

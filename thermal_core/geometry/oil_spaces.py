@@ -133,7 +133,7 @@ def build_oil_spaces(registry, zonings: dict, arrangement, contacts, sump) -> li
     """
     from thermal_core.geometry.contacts import contacts_by_node
 
-    by_node = contacts_by_node(contacts)
+    by_node = contacts_by_node(contacts, ("area_m2",))
     free_all = free_volumes(registry, arrangement)
     o = arrangement.origin
     out = []

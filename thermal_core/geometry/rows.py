@@ -5,13 +5,18 @@ short tables of the arrangement (region ids per boundary piece). The rows are in
 in small ranges, so each row maps to one int64 mixed-radix key that sorts like the row
 (lexicographically, first column most significant); sorting the keys gives the same
 unique rows in the same order and the same inverse.
+
+:func:`records` iterates the rows of a DataFrame as ``itertuples(index=False)`` does, from
+one list per column (pandas iterates string columns element by element).
 """
 
 from __future__ import annotations
 
+from collections import namedtuple
+
 import numpy as np
 
-__all__ = ["row_keys", "unique_rows"]
+__all__ = ["row_keys", "unique_rows", "records"]
 
 #: Largest product of the column ranges for which the key fits into an int64.
 _KEY_LIMIT = 2**62
@@ -55,3 +60,10 @@ def unique_rows(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return uniq, inv.ravel()
     ukey, first, inv = np.unique(key, return_index=True, return_inverse=True)
     return rows[first], inv.ravel()
+
+
+def records(table):
+    """The rows of a DataFrame as named tuples with the values (Python scalars) and fields
+    of ``table.itertuples(index=False)``, read from one ``tolist()`` per column."""
+    row = namedtuple("Pandas", list(table.columns), rename=True)
+    return map(row._make, zip(*(table[c].tolist() for c in table.columns), strict=True))

@@ -121,7 +121,7 @@ def build_segments(registry, zonings, arrangement, contacts, density: float, mat
         Lumped volume of bosses, flange and ribs per segment name [m3].
     """
     feature_volume = feature_volume or {}
-    by_node = contacts_by_node(contacts)
+    by_node = contacts_by_node(contacts, ("area_m2", "orientation", "characteristic_length_m"))
     o = arrangement.origin
     out = []
     for (g, pos), nid in sorted(registry.seg.items()):

@@ -25,6 +25,7 @@ import pandas as pd
 
 from thermal_core.correlations.rotating import BEARING_OIL_CONSTANTS
 from thermal_core.geometry.contacts import rolling_elements
+from thermal_core.geometry.rows import records
 from thermal_core.network.conductances import ORIENTATIONS, LinkTable
 from thermal_core.network.types import ConnectionType, type_name, type_of
 
@@ -235,10 +236,12 @@ def link_table(gearbox, geo, nodes_all: pd.DataFrame, info: dict, col: dict,
     f = {k: np.full(m, np.nan) for k in _FLOAT_FIELDS}
     ii = {k: np.full(m, -1, dtype=np.int64) for k in _INT_FIELDS}
     ctx = {"cfg": cfg, "info": info, "col": col, "oil_index": oil_index, "stir": stir,
-           "ids": dict(zip(nodes_all["name"], nodes_all["node_id"], strict=True)),
-           "kcond": dict(zip(nodes_all["name"], nodes_all["k_W_per_mK"], strict=True))}
+           "ids": dict(zip(nodes_all["name"].tolist(), nodes_all["node_id"].tolist(),
+                           strict=True)),
+           "kcond": dict(zip(nodes_all["name"].tolist(), nodes_all["k_W_per_mK"].tolist(),
+                             strict=True))}
     rows = []
-    for r, c in enumerate(ct.itertuples(index=False)):
+    for r, c in enumerate(records(ct)):
         t = type_of(c.role_a, c.role_b)
         a, b = c.node_a, c.node_b
         row = {"node_a": ctx["ids"][a], "node_b": ctx["ids"][b], "name_a": a, "name_b": b,

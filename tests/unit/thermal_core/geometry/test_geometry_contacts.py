@@ -156,3 +156,26 @@ def test_raw_pairs_equal_one_groupby_of_the_pieces(geo):
     assert list(mine.columns) == list(ref.columns)
     for c in ref.columns:
         assert mine[c].tolist() == ref[c].tolist(), c  # bitwise, in the same order
+
+
+def test_contacts_by_node_is_every_row_from_both_sides(geo):
+    """All columns by default (as the row-by-row construction), a subset with ``columns``."""
+    from thermal_core.geometry.contacts import contacts_by_node
+
+    table = geo.contacts
+    want: dict[str, list[dict]] = {}
+    for r in table.to_dict("records"):
+        for me, you in (("a", "b"), ("b", "a")):
+            want.setdefault(r[f"node_{me}"], []).append(dict(
+                r, other=r[f"node_{you}"], other_kind=r[f"kind_{you}"],
+                other_role=r[f"role_{you}"], other_body=r[f"body_{you}"]))
+    got = contacts_by_node(table)
+    assert list(got) == list(want)
+    for node, rows in want.items():
+        assert len(got[node]) == len(rows)
+        for g, w in zip(got[node], rows, strict=True):
+            assert list(g) == list(w)
+            assert all(g[k] == w[k] or (g[k] != g[k] and w[k] != w[k]) for k in w)
+    sub = contacts_by_node(table, ("area_m2",))
+    keys = ("area_m2", "other", "other_kind", "other_role", "other_body")
+    assert {n: [{k: d[k] for k in keys} for d in v] for n, v in got.items()} == sub

@@ -54,3 +54,22 @@ def test_extreme_int64_values_do_not_overflow():
 def test_empty_table():
     uniq, inv = unique_rows(np.zeros((0, 3), dtype=np.int64))
     assert uniq.shape == (0, 3) and inv.shape == (0,)
+
+
+def test_records_equal_itertuples():
+    """Values, their Python types (NaN, strings, ints) and field names as pandas gives them."""
+    import math
+
+    import pandas as pd
+
+    from thermal_core.geometry.rows import records
+
+    df = pd.DataFrame({"a": [1, 2, 3], "name": ["x", "y", "z"], "v": [0.5, math.nan, 1e-300],
+                       "class": ["", "up", "down"], "1bad": [True, False, True]})
+    got, want = list(records(df)), list(df.itertuples(index=False))
+    assert [r._fields for r in got] == [r._fields for r in want]
+    for g, w in zip(got, want, strict=True):
+        for p, q in zip(g, w, strict=True):
+            assert type(p) is type(q)
+            assert p == q or (math.isnan(p) and math.isnan(q))
+    assert list(records(df.iloc[:0])) == []
