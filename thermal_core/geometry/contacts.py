@@ -374,23 +374,40 @@ def _ambient_lengths(t: pd.DataFrame, amb: np.ndarray, orient: np.ndarray) -> np
 
 
 def _describe(t: pd.DataFrame, registry, centroids, wall: float, gearbox) -> pd.DataFrame:
+    """The named contact table: both nodes' names and roles, conduction length and the
+    convection data of every row of ``t``, in Table 2 order of the pairs."""
     cols: dict[str, list] = {c: [] for c in _DESCRIBED}
+    lists_a, lists_b = ([cols[f"{key}_{k}"] for key in ("body", "part", "kind", "role", "node")]
+                        for k in "ab")
+    named: dict[int, tuple] = {}  # node id -> (node, part, (body, part, kind, role, name))
+
+    def node(i: int) -> tuple:
+        v = named.get(i)
+        if v is None:
+            n = registry[i]
+            v = named[i] = (n, registry.parts.get(n.id), (n.body, n.part, n.kind, _role(n),
+                                                         n.name))
+        return v
+
+    area_l, dist_l, orient_l = cols["area_m2"], cols["distance_m"], cols["orientation"]
+    char_l, rad_l, per_l, fin_l = (cols["characteristic_length_m"], cols["radius_m"],
+                                   cols["perimeter_m"], cols["fin_length_m"])
     for a, b, area, orient in zip(t["a"].tolist(), t["b"].tolist(), t["area_m2"].tolist(),
                                   t["orientation"].tolist(), strict=True):
-        na, nb = registry[int(a)], registry[int(b)]
-        pa, pb = registry.parts.get(na.id), registry.parts.get(nb.id)
+        na, pa, va = node(int(a))
+        nb, pb, vb = node(int(b))
         shaft_end = nb.kind == "ambient" and na.kind == "shaft_segment"
-        for side, n in (("a", na), ("b", nb)):
-            for key, v in (("body", n.body), ("part", n.part), ("kind", n.kind),
-                           ("role", _role(n)), ("node", n.name)):
-                cols[f"{key}_{side}"].append(v)
-        cols["area_m2"].append(float(area))
-        cols["distance_m"].append(_distance(na, nb, pa, pb, registry, centroids, wall, gearbox))
-        cols["orientation"].append(orient)
-        cols["characteristic_length_m"].append(2.0 * pa.r_out if shaft_end else math.nan)
-        cols["radius_m"].append(pa.r_out if pa is not None else math.nan)
-        cols["perimeter_m"].append(2.0 * math.pi * pa.r_out if shaft_end else math.nan)
-        cols["fin_length_m"].append(pa.length if shaft_end else math.nan)
+        for lst, v in zip(lists_a, va, strict=True):
+            lst.append(v)
+        for lst, v in zip(lists_b, vb, strict=True):
+            lst.append(v)
+        area_l.append(float(area))
+        dist_l.append(_distance(na, nb, pa, pb, registry, centroids, wall, gearbox))
+        orient_l.append(orient)
+        char_l.append(2.0 * pa.r_out if shaft_end else math.nan)
+        rad_l.append(pa.r_out if pa is not None else math.nan)
+        per_l.append(2.0 * math.pi * pa.r_out if shaft_end else math.nan)
+        fin_l.append(pa.length if shaft_end else math.nan)
     # characteristic lengths of housing faces towards ambient, per segment and orientation
     amb = np.array([ka == "housing_segment" and kb == "ambient"
                     for ka, kb in zip(cols["kind_a"], cols["kind_b"], strict=True)], dtype=bool)

@@ -121,7 +121,7 @@ def drive_unit_set(gearbox, nodes_all, layout) -> DriveUnitSet | None:
         chain.insert(0, "coolant.inverter")
     oil = ""
     if du.coolant.oil_cooler_ua > 0:
-        oil = _oil_cooler_space(du, layout, set(nodes_all["name"]))
+        oil = _oil_cooler_space(du, layout, set(nodes_all["name"].tolist()))
         chain.append("coolant.oil_cooler")
         contacts.append(_contact(oil, "oil_space", "coolant.oil_cooler", "coolant", 0.0,
                                  conductance=du.coolant.oil_cooler_ua))

@@ -134,8 +134,9 @@ def _contact(a: str, role_a: str, b: str, role_b: str, area: float, **kw) -> dic
 def _shaft_end(cfg, geo, nodes_all: pd.DataFrame, side: str):
     """(contact index, row, node row) of the input shaft's protruding end on ``side``."""
     ct = geo.contacts
-    shaft_of = dict(zip(nodes_all["name"], nodes_all["element"], strict=True))
-    y_of = dict(zip(nodes_all["name"], nodes_all["y_m"], strict=True))
+    names = nodes_all["name"].tolist()
+    shaft_of = dict(zip(names, nodes_all["element"].tolist(), strict=True))
+    y_of = dict(zip(names, nodes_all["y_m"].tolist(), strict=True))
     sel = ((ct["role_a"] == "shaft_segment") & (ct["role_b"] == "ambient")
            & (ct["node_a"].map(shaft_of) == cfg.input_shaft))
     fins = [(i, ct.loc[i]) for i in ct.index[sel.to_numpy()]]
@@ -267,7 +268,7 @@ def boundary_set(gearbox, geo, nodes_all: pd.DataFrame, du=None) -> BoundarySet:
     hooks = frozenset(r["name"] for r in du.nodes) if du is not None else frozenset()
     parts = []
     if cfg.boundaries.input_shaft.kind != "none":
-        parts.append(_input_shaft(cfg, geo, nodes_all, set(nodes_all["name"]), hooks))
+        parts.append(_input_shaft(cfg, geo, nodes_all, set(nodes_all["name"].tolist()), hooks))
     if cfg.boundaries.mounting_flange.kind != "none":
         parts.append(_mounting_flange(cfg, geo, hooks))
     if du is not None:

@@ -61,7 +61,7 @@ class ThermalNetwork:
     @property
     def names(self) -> tuple[str, ...]:
         """Node names (ambient excluded)."""
-        return tuple(self.nodes["name"])
+        return tuple(self.nodes["name"].tolist())
 
     @property
     def n(self) -> int:
