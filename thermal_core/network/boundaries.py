@@ -86,10 +86,15 @@ class BoundarySet:
         if not (self.contacts or self.drop or self.covered):
             return contacts
         ct = contacts.drop(index=list(self.drop)).copy()
-        for seg, area in self.covered.items():
-            sel = ((ct["node_a"] == seg) & (ct["role_b"] == "ambient")
-                   & (ct["orientation"] == "vertical"))
-            ct.loc[sel, "area_m2"] = np.maximum(ct.loc[sel, "area_m2"] - area, 0.0)
+        if self.covered:
+            face = ((ct["role_b"].to_numpy(dtype=object) == "ambient")
+                    & (ct["orientation"].to_numpy(dtype=object) == "vertical"))
+            node_a = ct["node_a"].to_numpy(dtype=object)
+            area_m2 = ct["area_m2"].to_numpy(dtype=float, copy=True)
+            for seg, area in self.covered.items():
+                sel = face & (node_a == seg)
+                area_m2[sel] = np.maximum(area_m2[sel] - area, 0.0)
+            ct["area_m2"] = area_m2
         return pd.concat([ct, pd.DataFrame(self.contacts)], ignore_index=True)
 
     def fixed_C(self, names) -> np.ndarray:
@@ -137,16 +142,16 @@ def _shaft_end(cfg, geo, nodes_all: pd.DataFrame, side: str):
     names = nodes_all["name"].tolist()
     shaft_of = dict(zip(names, nodes_all["element"].tolist(), strict=True))
     y_of = dict(zip(names, nodes_all["y_m"].tolist(), strict=True))
-    sel = ((ct["role_a"] == "shaft_segment") & (ct["role_b"] == "ambient")
-           & (ct["node_a"].map(shaft_of) == cfg.input_shaft))
-    fins = [(i, ct.loc[i]) for i in ct.index[sel.to_numpy()]]
+    fins = [(i, a) for i, a, ra, rb in zip(ct.index, ct["node_a"].tolist(),
+                                           ct["role_a"].tolist(), ct["role_b"].tolist(),
+                                           strict=True)
+            if ra == "shaft_segment" and rb == "ambient" and shaft_of.get(a) == cfg.input_shaft]
     if not fins:
         raise ConfigError("boundaries.input_shaft.kind", cfg.boundaries.input_shaft.kind,
                           f"shaft {cfg.input_shaft!r} has no end outside the housing")
     pick = min if side == "y_min" else max
-    i, r = pick(fins, key=lambda f: y_of[f[1]["node_a"]])
-    node = nodes_all.loc[nodes_all["name"] == r["node_a"]].iloc[0]
-    return i, r, node
+    i, a = pick(fins, key=lambda f: y_of[f[1]])
+    return i, ct.loc[i], nodes_all.iloc[names.index(a)]
 
 
 def _input_shaft(cfg, geo, nodes_all, taken: set, motor_nodes=frozenset()) -> BoundarySet:

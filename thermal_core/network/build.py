@@ -119,14 +119,14 @@ def build_network(gearbox, geo, layout) -> ThermalNetwork:
 
     nodes = nodes_all.iloc[:-1].reset_index(drop=True)
     oil_nodes = nodes.index[nodes["kind"] == "oil_space"].to_numpy()
-    if [nodes["name"][i] for i in oil_nodes] != oil_names:
+    if nodes["name"].iloc[oil_nodes].tolist() != oil_names:
         raise RuntimeError("oil-space nodes out of the geometry's order")
     solid_cap = np.nan_to_num(nodes["mass_kg"].to_numpy() * nodes["c_J_per_kgK"].to_numpy())
     nodes_all["capacity_J_per_K"] = np.append(solid_cap, np.nan)
     ff, ft, kind, par = _flows(gearbox, geo, layout, oil_nodes, oil_index, col, stir)
     comp = nodes.index[nodes["kind"].isin(("shaft_segment", "gear", "bearing",
                                             "seal"))].to_numpy()
-    name_idx = {n: i for i, n in enumerate(nodes["name"])}
+    name_idx = {n: i for i, n in enumerate(nodes["name"].tolist())}
     for a, b, cdot in bnd.flows:      # the drive unit's coolant loop (kind 2)
         ff.append(name_idx[a])
         ft.append(name_idx[b])
@@ -148,7 +148,7 @@ def build_network(gearbox, geo, layout) -> ThermalNetwork:
         gear_oil_node=oil_nodes[layout.gear_oil],
         gear_oil_name=layout.gear_oil_name,
         component_nodes=comp,
-        fixed_C=bnd.fixed_C(nodes["name"]),
+        fixed_C=bnd.fixed_C(nodes["name"].tolist()),
     )
 
 

@@ -18,6 +18,7 @@ the rotating part). Modelling choices:
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -163,7 +164,7 @@ def _motor_air(lk: _Link) -> None:
 
 
 def _thin_joint(lk: _Link) -> None:
-    if not np.isfinite(lk.row["length_m"]):
+    if not math.isfinite(lk.row["length_m"]):
         lk.row["length_m"] = _THIN_JOINT_M
 
 
@@ -246,7 +247,7 @@ def link_table(gearbox, geo, nodes_all: pd.DataFrame, info: dict, col: dict,
         a, b = c.node_a, c.node_b
         row = {"node_a": ctx["ids"][a], "node_b": ctx["ids"][b], "name_a": a, "name_b": b,
                "type_id": int(t), "type_name": type_name(t), "area_m2": float(c.area_m2),
-               "length_m": float(c.distance_m) if np.isfinite(c.distance_m) else np.nan}
+               "length_m": float(c.distance_m) if math.isfinite(c.distance_m) else np.nan}
         rows.append(row)
         lk = _Link(r, c, {c.role_a: a, c.role_b: b}, f, ii, row, ctx)
         _common(lk, a, b)
