@@ -220,11 +220,13 @@ def _raw_pairs(arrangement, registry) -> pd.DataFrame:
     return pd.DataFrame(out)
 
 
-def _add(rows: dict, registry, ia: int, ib: int, area: float, r, orientation: str = "") -> bool:
+def _add(rows: dict, registry, ia: int, ib: int, area: float, r, orientation: str = "",
+         roles: tuple | None = None) -> bool:
     """Add ``area`` [m2] to the row of nodes ia, ib (in Table 2 order); False if the pair is
-    no Table 2 connection type."""
+    no Table 2 connection type. ``roles``: the nodes' roles, if known."""
     na, nb = registry[ia], registry[ib]
-    roles = (_role(na), _role(nb))
+    if roles is None:
+        roles = (_role(na), _role(nb))
     key = frozenset(roles)
     if key not in _ORDER:
         return False
@@ -253,18 +255,22 @@ def _mixed(registry, i: int) -> float | None:
 def _add_arrangement_rows(rows: dict, dropped: list, agg: pd.DataFrame, registry,
                           elements) -> None:
     """Rows of the Table 2 pairs among the arrangement contacts; the others to ``dropped``."""
+    role = [_role(n) for n in registry.nodes]
+    mixed = [_mixed(registry, i) for i in range(len(registry))]
+    kind = [n.kind for n in registry.nodes]
     for r in records(agg):
         ia, ib, area = int(r.a), int(r.b), float(r.area_m2)
         na, nb = registry[ia], registry[ib]
-        roles = (_role(na), _role(nb))
+        roles = (role[ia], role[ib])
         # the oil-air share of a tooth zone or rolling-element annulus (its gaps) touches
         # the neighbour through the void fraction of the mixed region
-        fa, fb = _mixed(registry, ia), _mixed(registry, ib)
+        fa, fb = mixed[ia], mixed[ib]
         if (fa is None) != (fb is None):
             p_fill, s_in, other = (fa, int(r.sa), ib) if fa is not None else (fb, int(r.sb), ia)
-            if registry[s_in].kind == "oil_space" and other != s_in:
-                if registry[other].kind != "ambient":
-                    _add(rows, registry, other, s_in, (1.0 - p_fill) * area, r)
+            if kind[s_in] == "oil_space" and other != s_in:
+                if kind[other] != "ambient":
+                    _add(rows, registry, other, s_in, (1.0 - p_fill) * area, r,
+                         roles=(role[other], role[s_in]))
         if roles == ("tooth", "tooth"):
             dropped.append((na.name, nb.name, r.mode, area, "overlapping tooth zones of a mesh"))
             continue
@@ -280,7 +286,7 @@ def _add_arrangement_rows(rows: dict, dropped: list, agg: pd.DataFrame, registry
             area *= TOOTH_SOLID_FRACTION
         elif set(roles) == {"rollers", "oil_space"}:
             continue  # replaced by the rolling-element surface below
-        _add(rows, registry, ia, ib, area, r, r.orientation)
+        _add(rows, registry, ia, ib, area, r, r.orientation, roles)
 
 
 def _oil_space_shares(arrangement, registry) -> dict[str, dict[int, float]]:

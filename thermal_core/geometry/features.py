@@ -83,7 +83,7 @@ def _flange(cfg, gearbox, elements, registry, arrangement, out: dict) -> None:
     lat = arrangement.lateral
     cut = lat[(lat["y0"] <= y) & (lat["y1"] > y)]
     per: dict[str, float] = {}
-    for a, b, area, y0, y1 in zip(cut["a"], cut["b"], cut["area_m2"], cut["y0"], cut["y1"],
+    for a, b, area, y0, y1 in zip(*(cut[c].tolist() for c in ("a", "b", "area_m2", "y0", "y1")),
                                   strict=True):
         pair = {registry[int(a)].kind, registry[int(b)].kind}
         if pair == {"housing_segment", "ambient"}:
