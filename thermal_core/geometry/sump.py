@@ -131,11 +131,13 @@ def _slab_layout(slab, centers: np.ndarray, fills: dict) -> tuple | None:
     pres = np.flatnonzero(slab.present)
     if not len(pres):
         return None
-    discs = np.column_stack([centers[pres], slab.rc[pres]])
+    discs = np.empty((len(pres), 3))
+    discs[:, :2], discs[:, 2] = centers[pres], slab.rc[pres]
     keep = slab.present[slab.iv_group]
     g = slab.iv_group[keep]
-    ann = np.column_stack([centers[g], slab.iv_lo[keep], slab.iv_hi[keep],
-                           [fills[int(i)] for i in slab.iv_id[keep]]]).reshape(-1, 5)
+    ann = np.empty((len(g), 5))
+    ann[:, :2], ann[:, 2], ann[:, 3] = centers[g], slab.iv_lo[keep], slab.iv_hi[keep]
+    ann[:, 4] = [fills[i] for i in slab.iv_id[keep].astype(np.int64).tolist()]
     rect = None if slab.cbox is None else np.asarray(slab.cbox[1:], dtype=float)
     return discs, ann, rect
 
