@@ -75,9 +75,8 @@ class BoundarySet:
             return nodes_all
         extra = pd.DataFrame(self.nodes, columns=[c for c in nodes_all.columns
                                                   if c != "node_id"])
-        df = pd.concat([nodes_all.iloc[:-1].drop(columns="node_id"), extra,
-                        nodes_all.iloc[-1:].drop(columns="node_id")], ignore_index=True)
-        df.insert(0, "node_id", np.arange(1, len(df) + 1))
+        df = pd.concat([nodes_all.iloc[:-1], extra, nodes_all.iloc[-1:]], ignore_index=True)
+        df["node_id"] = np.arange(1, len(df) + 1)  # the first column, renumbered
         return df
 
     def contact_table(self, contacts: pd.DataFrame) -> pd.DataFrame:
@@ -85,7 +84,7 @@ class BoundarySet:
         vertical faces to ambient, and the boundary contacts appended."""
         if not (self.contacts or self.drop or self.covered):
             return contacts
-        ct = contacts.drop(index=list(self.drop)).copy()
+        ct = contacts[~contacts.index.isin(list(self.drop))].copy()
         if self.covered:
             face = ((ct["role_b"].to_numpy(dtype=object) == "ambient")
                     & (ct["orientation"].to_numpy(dtype=object) == "vertical"))
