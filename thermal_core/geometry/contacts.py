@@ -166,11 +166,19 @@ def build_contacts(gearbox, elements, registry, arrangement, centroids: dict[int
     _add_mesh_rows(rows, gearbox, registry)
     _add_roller_rows(rows, gearbox, elements, registry, share)
 
-    table = pd.DataFrame(list(rows.values()))
-    table = table[table["area_m2"] > tol.area].reset_index(drop=True)
-    table = _describe(table, registry, centroids, wall_thickness, gearbox)
+    cols = _columns(list(rows.values()))
+    keep = cols["area_m2"] > tol.area
+    table = _describe({k: v[keep] for k, v in cols.items()}, registry, centroids,
+                      wall_thickness, gearbox)
     drop = pd.DataFrame(dropped, columns=["node_a", "node_b", "mode", "area_m2", "reason"])
     return ContactTable(table, drop)
+
+
+def _columns(rows: list[dict]) -> dict[str, np.ndarray]:
+    """The rows as columns, as a DataFrame of them has them: the keys in the order they
+    first appear, NaN where a row has no value."""
+    keys = dict.fromkeys(k for r in rows for k in r)
+    return {k: np.array([r.get(k, math.nan) for r in rows]) for k in keys}
 
 
 def _raw_columns(arrangement) -> dict[str, np.ndarray]:
@@ -189,10 +197,11 @@ def _raw_columns(arrangement) -> dict[str, np.ndarray]:
     return out
 
 
-def _raw_pairs(arrangement, registry) -> pd.DataFrame:
+def _raw_pairs(arrangement, registry) -> dict[str, np.ndarray]:
     """Lateral and axial arrangement contacts, ordered a < b, summed per pair of regions,
     space sides, orientation and mode (area summed, extents combined), in the order of
-    each group's first row."""
+    each group's first row (columns ``a, b, sa, sb, orientation, mode, area_m2, zmin,
+    zmax, xmin, xmax, y0, y1``)."""
     c = _raw_columns(arrangement)
     keep = c["area_m2"] > tol.area
     c = {k: v[keep] for k, v in c.items()}
@@ -217,7 +226,7 @@ def _raw_pairs(arrangement, registry) -> pd.DataFrame:
         v = np.full(len(head), np.nan)
         fn.at(v, code, c[k])
         out[k] = v
-    return pd.DataFrame(out)
+    return out
 
 
 def _add(rows: dict, registry, ia: int, ib: int, area: float, r, orientation: str = "",
@@ -252,7 +261,7 @@ def _mixed(registry, i: int) -> float | None:
         "rollers", "tooth") else None
 
 
-def _add_arrangement_rows(rows: dict, dropped: list, agg: pd.DataFrame, registry,
+def _add_arrangement_rows(rows: dict, dropped: list, agg: dict, registry,
                           elements) -> None:
     """Rows of the Table 2 pairs among the arrangement contacts; the others to ``dropped``."""
     role = [_role(n) for n in registry.nodes]
@@ -366,22 +375,22 @@ _DESCRIBED = ("body_a", "part_a", "kind_a", "role_a", "node_a", "body_b", "part_
               "characteristic_length_m", "radius_m", "perimeter_m", "fin_length_m")
 
 
-def _ambient_lengths(t: pd.DataFrame, amb: np.ndarray, orient: np.ndarray) -> np.ndarray:
+def _ambient_lengths(t: dict, amb: np.ndarray, orient: np.ndarray) -> np.ndarray:
     """Characteristic lengths of the housing faces towards ambient ``amb``: the face height
     (vertical) or area/perimeter of the projected band (up, down) [m]."""
     def col(c):
-        return t[c].to_numpy(dtype=float) if c in t else np.full(len(t), math.nan)
+        return np.asarray(t[c], dtype=float) if c in t else np.full(len(amb), math.nan)
 
     w, ly = col("xmax") - col("xmin"), col("y1") - col("y0")
-    band = np.full(len(t), math.nan)
+    band = np.full(len(amb), math.nan)
     pos = amb & (w + ly > 0)
     band[pos] = w[pos] * ly[pos] / (2.0 * (w[pos] + ly[pos]))
     return np.where(orient == "vertical", col("zmax") - col("zmin"), band)
 
 
-def _describe(t: pd.DataFrame, registry, centroids, wall: float, gearbox) -> pd.DataFrame:
+def _describe(t: dict, registry, centroids, wall: float, gearbox) -> pd.DataFrame:
     """The named contact table: both nodes' names and roles, conduction length and the
-    convection data of every row of ``t``, in Table 2 order of the pairs."""
+    convection data of every row of the columns ``t``, in Table 2 order of the pairs."""
     cols: dict[str, list] = {c: [] for c in _DESCRIBED}
     lists_a, lists_b = ([cols[f"{key}_{k}"] for key in ("body", "part", "kind", "role", "node")]
                         for k in "ab")

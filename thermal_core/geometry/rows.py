@@ -64,6 +64,8 @@ def unique_rows(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def records(table):
     """The rows of a DataFrame as named tuples with the values (Python scalars) and fields
-    of ``table.itertuples(index=False)``, read from one ``tolist()`` per column."""
-    row = namedtuple("Pandas", list(table.columns), rename=True)
-    return map(row._make, zip(*(table[c].tolist() for c in table.columns), strict=True))
+    of ``table.itertuples(index=False)``, read from one ``tolist()`` per column; ``table``
+    may also be a dict of equally long arrays (the columns)."""
+    cols = list(table.columns) if hasattr(table, "columns") else list(table)
+    row = namedtuple("Pandas", cols, rename=True)
+    return map(row._make, zip(*(table[c].tolist() for c in cols), strict=True))

@@ -153,7 +153,7 @@ def test_raw_pairs_equal_one_groupby_of_the_pieces(geo):
 
     mine = _raw_pairs(geo.arrangement, geo.registry)
     ref = _raw_pairs_by_groupby(geo.arrangement, geo.registry)
-    assert list(mine.columns) == list(ref.columns)
+    assert list(mine) == list(ref.columns)
     for c in ref.columns:
         assert mine[c].tolist() == ref[c].tolist(), c  # bitwise, in the same order
 
@@ -179,3 +179,22 @@ def test_contacts_by_node_is_every_row_from_both_sides(geo):
     sub = contacts_by_node(table, ("area_m2",))
     keys = ("area_m2", "other", "other_kind", "other_role", "other_body")
     assert {n: [{k: d[k] for k in keys} for d in v] for n, v in got.items()} == sub
+
+
+def test_row_columns_equal_a_dataframe_of_the_rows():
+    """Key order of first appearance, NaN for missing values, the values pandas reads."""
+    import pandas as pd
+
+    from thermal_core.geometry.contacts import _columns
+
+    rows = [{"a": 3, "b": 7, "orientation": "", "area_m2": 0.5},
+            {"a": 1, "b": 2, "orientation": "up", "area_m2": 1e-9, "zmin": -0.1,
+             "zmax": 0.2},
+            {"a": 4, "b": 5, "orientation": "vertical", "area_m2": 2.0, "zmin": 0.0,
+             "zmax": 0.3}]
+    mine, ref = _columns(rows), pd.DataFrame(rows)
+    assert list(mine) == list(ref.columns)
+    for c in ref.columns:
+        got, want = mine[c].tolist(), ref[c].tolist()
+        assert [type(x) for x in got] == [type(x) for x in want], c
+        assert all(x == y or (x != x and y != y) for x, y in zip(got, want, strict=True)), c
