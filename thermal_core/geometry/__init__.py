@@ -163,8 +163,10 @@ class GearboxGeometry:
         kept = {reg[i].name for i, (_, _, free) in free_volumes(reg, arr).items()
                 if free >= tol.min_oil_volume}
         tab = ct.table
-        gone = ((tab["kind_a"] == "oil_space") & ~tab["node_a"].isin(kept)) | (
-            (tab["kind_b"] == "oil_space") & ~tab["node_b"].isin(kept))
+        gone = np.zeros(len(tab), dtype=bool)
+        for k in "ab":
+            gone |= np.array([kind == "oil_space" and node not in kept for kind, node in zip(
+                tab[f"kind_{k}"].tolist(), tab[f"node_{k}"].tolist(), strict=True)], dtype=bool)
         dropped = pd.concat([ct.dropped, tab.loc[gone, ["node_a", "node_b", "area_m2"]].assign(
             mode="", reason="oil space without free volume")], ignore_index=True)
         contacts = tab.loc[~gone].reset_index(drop=True)
@@ -183,10 +185,11 @@ class GearboxGeometry:
             partial(_segment_solid, self.slabs, self.centers),
             {k: v["volume"] for k, v in self.features.items()})
         self.segment_grid = segment_grid(self.segments, self.zonings)
-        amb = self.contacts[(self.contacts["kind_a"] == "housing_segment")
-                            & (self.contacts["kind_b"] == "ambient")]["area_m2"].sum()
-        inner = self.contacts[(self.contacts["kind_b"] == "housing_segment")
-                              & (self.contacts["kind_a"] != "housing_segment")]["area_m2"].sum()
+        kind_a = self.contacts["kind_a"].to_numpy(dtype=object)
+        kind_b = self.contacts["kind_b"].to_numpy(dtype=object)
+        area = self.contacts["area_m2"]
+        amb = area[(kind_a == "housing_segment") & (kind_b == "ambient")].sum()
+        inner = area[(kind_b == "housing_segment") & (kind_a != "housing_segment")].sum()
         self.housing = Housing(self.profiles, housing_volume, float(amb), float(inner),
                                self.sump_box)
         self.cavity = Cavity(self.housing, cavity_volume, solid_in)

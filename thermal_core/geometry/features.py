@@ -138,11 +138,12 @@ def apply_feature_areas(contacts, features: dict):
     if not features:
         return contacts
     tab = contacts.copy()
-    amb = (tab["kind_a"] == "housing_segment") & (tab["kind_b"] == "ambient")
+    amb = ((tab["kind_a"].to_numpy(dtype=object) == "housing_segment")
+           & (tab["kind_b"].to_numpy(dtype=object) == "ambient"))
     area = tab["area_m2"].to_numpy(dtype=float).copy()
     node_a, orientation = tab["node_a"].to_numpy(), tab["orientation"].to_numpy()
     by_segment: dict[str, list[int]] = {}
-    for i in np.flatnonzero(amb.to_numpy()):
+    for i in np.flatnonzero(amb):
         by_segment.setdefault(node_a[i], []).append(int(i))
     for seg, d in features.items():
         rows = np.array(by_segment.get(seg, []), dtype=np.int64)
