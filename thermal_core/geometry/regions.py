@@ -146,10 +146,12 @@ def _group_columns(groups, profiles, zonings, registry, reps, ym):
         present[:, k] = on
         rc[on, k] = _snap(reps[k], _at(pr.ys, pr.r_inner, ym[on]))
         ro[on, k] = _snap(reps[k], _at(pr.ys_out, pr.r_out, ym[on]))
-        for i in np.flatnonzero(on):
-            pos = zn.pos_at(ym[i])
-            oil_id[i, k] = registry.oil[(gi, pos)]
-            seg_id[i, k] = registry.seg[(gi, pos)]
+        # zn.pos_at of the mid-planes inside the group's housing
+        pos = np.clip(np.searchsorted(np.array(zn.boundaries), ym[on], side="right"), 1,
+                      len(zn.zones))
+        for i, p in zip(np.flatnonzero(on).tolist(), pos.tolist(), strict=True):
+            oil_id[i, k] = registry.oil[(gi, p)]
+            seg_id[i, k] = registry.seg[(gi, p)]
     return present, rc, ro, oil_id, seg_id
 
 
@@ -189,9 +191,10 @@ def build_slabs(gearbox, elements, profiles: dict, zonings: dict, registry: Regi
     present, rc, ro, oil_id, seg_id = _group_columns(groups, profiles, zonings, registry,
                                                      reps, ym)
     w_oil = oil_weights_at(gearbox, ym.tolist())
+    inside = (iv_all[None, :, 1] < ym[:, None]) & (iv_all[None, :, 2] > ym[:, None])
     slabs = []
     for i, (y0, y1) in enumerate(zip(cuts, cuts[1:], strict=False)):
-        sel = (iv_all[:, 1] < ym[i]) & (iv_all[:, 2] > ym[i])
+        sel = inside[i]
         cbox, obox = sump.slab_boxes(float(ym[i])) if sump is not None else (None, None)
         slabs.append(Slab(
             y0, y1, present[i].copy(), rc[i].copy(), ro[i].copy(), oil_id[i].copy(),

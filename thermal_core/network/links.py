@@ -242,16 +242,21 @@ def link_table(gearbox, geo, nodes_all: pd.DataFrame, info: dict, col: dict,
            "kcond": dict(zip(nodes_all["name"].tolist(), nodes_all["k_W_per_mK"].tolist(),
                              strict=True))}
     rows = []
+    types: dict[tuple, tuple] = {}  # (role a, role b) -> (type, id, name, rules)
+    ids = ctx["ids"]
     for r, c in enumerate(records(ct)):
-        t = type_of(c.role_a, c.role_b)
+        typ = types.get((c.role_a, c.role_b))
+        if typ is None:
+            t = type_of(c.role_a, c.role_b)
+            typ = types[(c.role_a, c.role_b)] = (int(t), type_name(t), LINK_RULES.get(t, ()))
         a, b = c.node_a, c.node_b
-        row = {"node_a": ctx["ids"][a], "node_b": ctx["ids"][b], "name_a": a, "name_b": b,
-               "type_id": int(t), "type_name": type_name(t), "area_m2": float(c.area_m2),
+        row = {"node_a": ids[a], "node_b": ids[b], "name_a": a, "name_b": b,
+               "type_id": typ[0], "type_name": typ[1], "area_m2": float(c.area_m2),
                "length_m": float(c.distance_m) if math.isfinite(c.distance_m) else np.nan}
         rows.append(row)
         lk = _Link(r, c, {c.role_a: a, c.role_b: b}, f, ii, row, ctx)
         _common(lk, a, b)
-        for rule in LINK_RULES.get(t, ()):
+        for rule in typ[2]:
             rule(lk)
     links = pd.DataFrame(rows)
     ii["shaft"] = np.maximum(ii["shaft"], 0)

@@ -41,3 +41,24 @@ def test_oil_weights_at_many_positions_equal_each_position(name):
         assert np.array_equal(w, oil_weights(gb, y))
     many[0][:] = 1e9  # every position owns its array
     assert all(np.all(w < 1e9) for w in many[1:])
+
+
+@pytest.mark.parametrize("name", shipped_configs())
+def test_slab_zone_ids_are_those_of_pos_at(name):
+    """The oil space and housing segment of every present group in a slab are those of the
+    zone ``GroupZoning.pos_at`` gives for the slab's mid-plane; the element intervals are
+    those whose axial range holds the mid-plane."""
+    from thermal_core.geometry import GearboxGeometry
+
+    geo = GearboxGeometry(load_gearbox(name))
+    groups = [g.index for g in geo.gearbox.groups]
+    parts = {i: p for i, p in geo.registry.parts.items() if p.region}
+    for s in geo.slabs:
+        ym = 0.5 * (s.y0 + s.y1)
+        for k, gi in enumerate(groups):
+            if s.present[k]:
+                pos = geo.zonings[gi].pos_at(ym)
+                assert s.oil_id[k] == geo.registry.oil[(gi, pos)]
+                assert s.seg_id[k] == geo.registry.seg[(gi, pos)]
+        want = [i for i, p in parts.items() if p.y0 < ym < p.y1]
+        assert s.iv_id.tolist() == want
