@@ -23,6 +23,10 @@ class GearboxModel:
     ----------
     gearbox : thermal_core.gearbox.Gearbox or str or Path
         A built gearbox, or a shipped configuration name / TOML path.
+    shapes : tuple, optional
+        ``(zonings, elements, profiles)`` already built for this gearbox (e.g. by the
+        optimizer's screen), used instead of building them again (see
+        :class:`thermal_core.geometry.GearboxGeometry`).
 
     Attributes
     ----------
@@ -55,7 +59,7 @@ class GearboxModel:
     (91, 261)
     """
 
-    def __init__(self, gearbox) -> None:
+    def __init__(self, gearbox, shapes=None) -> None:
         from thermal_core.geometry import GearboxGeometry
         from thermal_core.geometry.oil_layout import oil_layout
         from thermal_core.losses.allocation import LossAllocator
@@ -67,7 +71,7 @@ class GearboxModel:
 
             gearbox = load_gearbox(gearbox)
         self.gearbox = gearbox
-        self.geometry = GearboxGeometry(gearbox)
+        self.geometry = GearboxGeometry(gearbox, shapes=shapes)
         self.oil_layout = oil_layout(gearbox, self.geometry)
         self.network = build_network(gearbox, self.geometry, self.oil_layout)
         self.loss_model = LossModel(gearbox, immersion_m=self.oil_layout.static_immersion)

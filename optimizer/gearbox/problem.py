@@ -51,7 +51,7 @@ from optimizer.gearbox.screen import (
     S_MIN_FLANK,
     S_MIN_ROOT,
     ScreenContext,
-    cheap_checks,
+    checked_design,
     envelope_extents,
     screen_gearbox_design,
 )
@@ -188,7 +188,7 @@ def _prechecks(ctx: _Context, design: dict):
     from thermal_core.model import GearboxModel
 
     screened = ctx.options.formulation == "screened"
-    gb, g, extra, collision = cheap_checks(ctx.screen, design)
+    gb, g, extra, collision, shapes = checked_design(ctx.screen, design)
     extra = {**extra, "simulated": False}
     if g["geometry"] > 0:
         raise InfeasibleDesign(collision, g, extra)
@@ -196,7 +196,7 @@ def _prechecks(ctx: _Context, design: dict):
         bad = ", ".join(f"{k} {v:+.3g}" for k, v in g.items() if v > 0)
         raise InfeasibleDesign(f"screened out before simulation: {bad}", g, extra)
     try:
-        model = GearboxModel(gb)
+        model = GearboxModel(gb, shapes=shapes)
     except GeometryError as exc:
         if not exc.findings:
             raise

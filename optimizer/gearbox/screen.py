@@ -15,7 +15,9 @@ thermal network, the normalised constraints (feasible when ``g <= 0``):
 
 and the extras the optional objectives use (mass of the internals, package volume,
 minimum strength margin). :func:`screen_gearbox_design` is the ``screen`` of the
-gearbox :class:`~optimizer.spec.ProblemSpec`.
+gearbox :class:`~optimizer.spec.ProblemSpec`. :func:`checked_design` also returns the
+element shapes and group outlines it built, which the design's
+:class:`~thermal_core.model.GearboxModel` takes instead of building them again.
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ from optimizer.gearbox.design_space import DesignSpace, design_to_config
 
 __all__ = ["CHEAP_CONSTRAINTS", "OVERLAP_SCALE_M", "PEAK_Z_NT", "PEAK_Y_NT", "S_MIN_ROOT",
            "S_MIN_FLANK", "ScreenContext", "envelope_extents", "safeties", "cheap_checks",
-           "screen_gearbox_design"]
+           "checked_design", "screen_gearbox_design"]
 
 #: Constraints known before the simulation.
 CHEAP_CONSTRAINTS = ("geometry", "ratio", "root_safety", "flank_safety", "envelope")
@@ -79,7 +81,8 @@ def safeties(gearbox) -> tuple[float, float]:
 
 
 def _shapes(gearbox):
-    """Elements and group outlines of a gearbox (the first, cheap steps of its geometry)."""
+    """Zonings, elements and group outlines of a gearbox (the first, cheap steps of its
+    geometry, as :class:`~thermal_core.geometry.GearboxGeometry` takes them)."""
     from thermal_core.geometry.elements import build_elements
     from thermal_core.geometry.housing import group_profile
     from thermal_core.geometry.zoning import zoning
@@ -88,11 +91,12 @@ def _shapes(gearbox):
     elements = build_elements(gearbox, zonings)
     profiles = {g.index: group_profile(gearbox, g, elements, zonings[g.index])
                 for g in gearbox.groups}
-    return elements, profiles
+    return zonings, elements, profiles
 
 
 def cheap_checks(ctx: ScreenContext, design: dict):
-    """The gearbox, the cheap constraints and their extras of one design.
+    """The gearbox, the cheap constraints and their extras of one design
+    (:func:`checked_design` without the shapes).
 
     Returns
     -------
@@ -102,13 +106,26 @@ def cheap_checks(ctx: ScreenContext, design: dict):
         ``package_volume_dm3``, ``strength_margin``) and the first collision's text ("" if
         none). Raises ``ConfigError`` / ``GeometryError`` for a design that cannot be built.
     """
+    return checked_design(ctx, design)[:4]
+
+
+def checked_design(ctx: ScreenContext, design: dict):
+    """:func:`cheap_checks` of one design and the shapes it built.
+
+    Returns
+    -------
+    (Gearbox, dict, dict, str, tuple)
+        As :func:`cheap_checks`, and ``(zonings, elements, profiles)`` of the gearbox (the
+        ``shapes`` of :class:`~thermal_core.geometry.GearboxGeometry`).
+    """
     from thermal_core.geometry.collision import find_collisions
 
     space = ctx.space
     gb = design_to_config(space, design)
     ratio_err = abs(gb.total_ratio / space.target_ratio - 1.0)
     s_root, s_flank = safeties(gb)
-    elements, profiles = _shapes(gb)
+    shapes = _shapes(gb)
+    _, elements, profiles = shapes
     found = find_collisions(gb, elements, profiles)
     ext = envelope_extents(profiles)
     margin = min(s_root / S_MIN_ROOT, s_flank / S_MIN_FLANK) - 1.0
@@ -127,7 +144,7 @@ def cheap_checks(ctx: ScreenContext, design: dict):
         "package_volume_dm3": float(np.prod(ext)) * 1e3,
         "strength_margin": float(margin),
     }
-    return gb, g, extra, (found[0].message if found else "")
+    return gb, g, extra, (found[0].message if found else ""), shapes
 
 
 def screen_gearbox_design(design: dict, *, ctx: ScreenContext) -> dict:

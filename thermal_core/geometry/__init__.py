@@ -102,6 +102,15 @@ class Cavity:
 class GearboxGeometry:
     """Geometry of one gearbox topology; treat as immutable (see :func:`build_geometry`).
 
+    Parameters
+    ----------
+    gearbox : Gearbox
+    shapes : tuple, optional
+        ``(zonings, elements, profiles)`` of this gearbox as :func:`~.zoning.zoning`,
+        :func:`~.elements.build_elements` and :func:`~.housing.group_profile` return them
+        (steps 1-3), when the caller has built them already; the collision check and all
+        later steps are made as without.
+
     Attributes
     ----------
     gearbox : Gearbox
@@ -129,13 +138,17 @@ class GearboxGeometry:
         Lumped bosses, flange and ribs per segment (empty without their keys).
     """
 
-    def __init__(self, gearbox):
+    def __init__(self, gearbox, shapes=None):
         self.gearbox = gearbox
         cfg = gearbox.config
-        self.zonings = zoning(gearbox)
-        self.elements = build_elements(gearbox, self.zonings)
-        self.profiles = {g.index: group_profile(gearbox, g, self.elements,
-                                                self.zonings[g.index]) for g in gearbox.groups}
+        if shapes is not None:
+            self.zonings, self.elements, self.profiles = shapes
+        else:
+            self.zonings = zoning(gearbox)
+            self.elements = build_elements(gearbox, self.zonings)
+            self.profiles = {g.index: group_profile(gearbox, g, self.elements,
+                                                    self.zonings[g.index])
+                             for g in gearbox.groups}
         check_collisions(gearbox, self.elements, self.profiles)
         self.registry = build_registry(self.elements, self.zonings)
         reg = self.registry
