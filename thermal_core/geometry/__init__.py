@@ -102,6 +102,15 @@ class Cavity:
 class GearboxGeometry:
     """Geometry of one gearbox topology; treat as immutable (see :func:`build_geometry`).
 
+    Parameters
+    ----------
+    gearbox : Gearbox
+    shapes : tuple, optional
+        ``(zonings, elements, profiles)`` of this gearbox as :func:`~.zoning.zoning`,
+        :func:`~.elements.build_elements` and :func:`~.housing.group_profile` return them
+        (steps 1-3), when the caller has built them already; the collision check and all
+        later steps are made as without.
+
     Attributes
     ----------
     gearbox : Gearbox
@@ -129,13 +138,17 @@ class GearboxGeometry:
         Lumped bosses, flange and ribs per segment (empty without their keys).
     """
 
-    def __init__(self, gearbox):
+    def __init__(self, gearbox, shapes=None):
         self.gearbox = gearbox
         cfg = gearbox.config
-        self.zonings = zoning(gearbox)
-        self.elements = build_elements(gearbox, self.zonings)
-        self.profiles = {g.index: group_profile(gearbox, g, self.elements,
-                                                self.zonings[g.index]) for g in gearbox.groups}
+        if shapes is not None:
+            self.zonings, self.elements, self.profiles = shapes
+        else:
+            self.zonings = zoning(gearbox)
+            self.elements = build_elements(gearbox, self.zonings)
+            self.profiles = {g.index: group_profile(gearbox, g, self.elements,
+                                                    self.zonings[g.index])
+                             for g in gearbox.groups}
         check_collisions(gearbox, self.elements, self.profiles)
         self.registry = build_registry(self.elements, self.zonings)
         reg = self.registry
@@ -163,8 +176,10 @@ class GearboxGeometry:
         kept = {reg[i].name for i, (_, _, free) in free_volumes(reg, arr).items()
                 if free >= tol.min_oil_volume}
         tab = ct.table
-        gone = ((tab["kind_a"] == "oil_space") & ~tab["node_a"].isin(kept)) | (
-            (tab["kind_b"] == "oil_space") & ~tab["node_b"].isin(kept))
+        gone = np.zeros(len(tab), dtype=bool)
+        for k in "ab":
+            gone |= np.array([kind == "oil_space" and node not in kept for kind, node in zip(
+                tab[f"kind_{k}"].tolist(), tab[f"node_{k}"].tolist(), strict=True)], dtype=bool)
         dropped = pd.concat([ct.dropped, tab.loc[gone, ["node_a", "node_b", "area_m2"]].assign(
             mode="", reason="oil space without free volume")], ignore_index=True)
         contacts = tab.loc[~gone].reset_index(drop=True)
@@ -183,10 +198,11 @@ class GearboxGeometry:
             partial(_segment_solid, self.slabs, self.centers),
             {k: v["volume"] for k, v in self.features.items()})
         self.segment_grid = segment_grid(self.segments, self.zonings)
-        amb = self.contacts[(self.contacts["kind_a"] == "housing_segment")
-                            & (self.contacts["kind_b"] == "ambient")]["area_m2"].sum()
-        inner = self.contacts[(self.contacts["kind_b"] == "housing_segment")
-                              & (self.contacts["kind_a"] != "housing_segment")]["area_m2"].sum()
+        kind_a = self.contacts["kind_a"].to_numpy(dtype=object)
+        kind_b = self.contacts["kind_b"].to_numpy(dtype=object)
+        area = self.contacts["area_m2"]
+        amb = area[(kind_a == "housing_segment") & (kind_b == "ambient")].sum()
+        inner = area[(kind_b == "housing_segment") & (kind_a != "housing_segment")].sum()
         self.housing = Housing(self.profiles, housing_volume, float(amb), float(inner),
                                self.sump_box)
         self.cavity = Cavity(self.housing, cavity_volume, solid_in)

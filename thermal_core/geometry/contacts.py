@@ -47,7 +47,7 @@ import numpy as np
 import pandas as pd
 
 from thermal_core.geometry.elements import TOOTH_SOLID_FRACTION, mesh_contact_area
-from thermal_core.geometry.rows import unique_rows
+from thermal_core.geometry.rows import records, unique_rows
 from thermal_core.geometry.tolerance import tol
 
 __all__ = [
@@ -166,11 +166,19 @@ def build_contacts(gearbox, elements, registry, arrangement, centroids: dict[int
     _add_mesh_rows(rows, gearbox, registry)
     _add_roller_rows(rows, gearbox, elements, registry, share)
 
-    table = pd.DataFrame(list(rows.values()))
-    table = table[table["area_m2"] > tol.area].reset_index(drop=True)
-    table = _describe(table, registry, centroids, wall_thickness, gearbox)
+    cols = _columns(list(rows.values()))
+    keep = cols["area_m2"] > tol.area
+    table = _describe({k: v[keep] for k, v in cols.items()}, registry, centroids,
+                      wall_thickness, gearbox)
     drop = pd.DataFrame(dropped, columns=["node_a", "node_b", "mode", "area_m2", "reason"])
     return ContactTable(table, drop)
+
+
+def _columns(rows: list[dict]) -> dict[str, np.ndarray]:
+    """The rows as columns, as a DataFrame of them has them: the keys in the order they
+    first appear, NaN where a row has no value."""
+    keys = dict.fromkeys(k for r in rows for k in r)
+    return {k: np.array([r.get(k, math.nan) for r in rows]) for k in keys}
 
 
 def _raw_columns(arrangement) -> dict[str, np.ndarray]:
@@ -189,10 +197,11 @@ def _raw_columns(arrangement) -> dict[str, np.ndarray]:
     return out
 
 
-def _raw_pairs(arrangement, registry) -> pd.DataFrame:
+def _raw_pairs(arrangement, registry) -> dict[str, np.ndarray]:
     """Lateral and axial arrangement contacts, ordered a < b, summed per pair of regions,
     space sides, orientation and mode (area summed, extents combined), in the order of
-    each group's first row."""
+    each group's first row (columns ``a, b, sa, sb, orientation, mode, area_m2, zmin,
+    zmax, xmin, xmax, y0, y1``)."""
     c = _raw_columns(arrangement)
     keep = c["area_m2"] > tol.area
     c = {k: v[keep] for k, v in c.items()}
@@ -217,14 +226,16 @@ def _raw_pairs(arrangement, registry) -> pd.DataFrame:
         v = np.full(len(head), np.nan)
         fn.at(v, code, c[k])
         out[k] = v
-    return pd.DataFrame(out)
+    return out
 
 
-def _add(rows: dict, registry, ia: int, ib: int, area: float, r, orientation: str = "") -> bool:
+def _add(rows: dict, registry, ia: int, ib: int, area: float, r, orientation: str = "",
+         roles: tuple | None = None) -> bool:
     """Add ``area`` [m2] to the row of nodes ia, ib (in Table 2 order); False if the pair is
-    no Table 2 connection type."""
+    no Table 2 connection type. ``roles``: the nodes' roles, if known."""
     na, nb = registry[ia], registry[ib]
-    roles = (_role(na), _role(nb))
+    if roles is None:
+        roles = (_role(na), _role(nb))
     key = frozenset(roles)
     if key not in _ORDER:
         return False
@@ -250,21 +261,25 @@ def _mixed(registry, i: int) -> float | None:
         "rollers", "tooth") else None
 
 
-def _add_arrangement_rows(rows: dict, dropped: list, agg: pd.DataFrame, registry,
+def _add_arrangement_rows(rows: dict, dropped: list, agg: dict, registry,
                           elements) -> None:
     """Rows of the Table 2 pairs among the arrangement contacts; the others to ``dropped``."""
-    for r in agg.itertuples(index=False):
+    role = [_role(n) for n in registry.nodes]
+    mixed = [_mixed(registry, i) for i in range(len(registry))]
+    kind = [n.kind for n in registry.nodes]
+    for r in records(agg):
         ia, ib, area = int(r.a), int(r.b), float(r.area_m2)
         na, nb = registry[ia], registry[ib]
-        roles = (_role(na), _role(nb))
+        roles = (role[ia], role[ib])
         # the oil-air share of a tooth zone or rolling-element annulus (its gaps) touches
         # the neighbour through the void fraction of the mixed region
-        fa, fb = _mixed(registry, ia), _mixed(registry, ib)
+        fa, fb = mixed[ia], mixed[ib]
         if (fa is None) != (fb is None):
             p_fill, s_in, other = (fa, int(r.sa), ib) if fa is not None else (fb, int(r.sb), ia)
-            if registry[s_in].kind == "oil_space" and other != s_in:
-                if registry[other].kind != "ambient":
-                    _add(rows, registry, other, s_in, (1.0 - p_fill) * area, r)
+            if kind[s_in] == "oil_space" and other != s_in:
+                if kind[other] != "ambient":
+                    _add(rows, registry, other, s_in, (1.0 - p_fill) * area, r,
+                         roles=(role[other], role[s_in]))
         if roles == ("tooth", "tooth"):
             dropped.append((na.name, nb.name, r.mode, area, "overlapping tooth zones of a mesh"))
             continue
@@ -280,7 +295,7 @@ def _add_arrangement_rows(rows: dict, dropped: list, agg: pd.DataFrame, registry
             area *= TOOTH_SOLID_FRACTION
         elif set(roles) == {"rollers", "oil_space"}:
             continue  # replaced by the rolling-element surface below
-        _add(rows, registry, ia, ib, area, r, r.orientation)
+        _add(rows, registry, ia, ib, area, r, r.orientation, roles)
 
 
 def _oil_space_shares(arrangement, registry) -> dict[str, dict[int, float]]:
@@ -360,37 +375,54 @@ _DESCRIBED = ("body_a", "part_a", "kind_a", "role_a", "node_a", "body_b", "part_
               "characteristic_length_m", "radius_m", "perimeter_m", "fin_length_m")
 
 
-def _ambient_lengths(t: pd.DataFrame, amb: np.ndarray, orient: np.ndarray) -> np.ndarray:
+def _ambient_lengths(t: dict, amb: np.ndarray, orient: np.ndarray) -> np.ndarray:
     """Characteristic lengths of the housing faces towards ambient ``amb``: the face height
     (vertical) or area/perimeter of the projected band (up, down) [m]."""
     def col(c):
-        return t[c].to_numpy(dtype=float) if c in t else np.full(len(t), math.nan)
+        return np.asarray(t[c], dtype=float) if c in t else np.full(len(amb), math.nan)
 
     w, ly = col("xmax") - col("xmin"), col("y1") - col("y0")
-    band = np.full(len(t), math.nan)
+    band = np.full(len(amb), math.nan)
     pos = amb & (w + ly > 0)
     band[pos] = w[pos] * ly[pos] / (2.0 * (w[pos] + ly[pos]))
     return np.where(orient == "vertical", col("zmax") - col("zmin"), band)
 
 
-def _describe(t: pd.DataFrame, registry, centroids, wall: float, gearbox) -> pd.DataFrame:
+def _describe(t: dict, registry, centroids, wall: float, gearbox) -> pd.DataFrame:
+    """The named contact table: both nodes' names and roles, conduction length and the
+    convection data of every row of the columns ``t``, in Table 2 order of the pairs."""
     cols: dict[str, list] = {c: [] for c in _DESCRIBED}
+    lists_a, lists_b = ([cols[f"{key}_{k}"] for key in ("body", "part", "kind", "role", "node")]
+                        for k in "ab")
+    named: dict[int, tuple] = {}  # node id -> (node, part, (body, part, kind, role, name))
+
+    def node(i: int) -> tuple:
+        v = named.get(i)
+        if v is None:
+            n = registry[i]
+            v = named[i] = (n, registry.parts.get(n.id), (n.body, n.part, n.kind, _role(n),
+                                                         n.name))
+        return v
+
+    area_l, dist_l, orient_l = cols["area_m2"], cols["distance_m"], cols["orientation"]
+    char_l, rad_l, per_l, fin_l = (cols["characteristic_length_m"], cols["radius_m"],
+                                   cols["perimeter_m"], cols["fin_length_m"])
     for a, b, area, orient in zip(t["a"].tolist(), t["b"].tolist(), t["area_m2"].tolist(),
                                   t["orientation"].tolist(), strict=True):
-        na, nb = registry[int(a)], registry[int(b)]
-        pa, pb = registry.parts.get(na.id), registry.parts.get(nb.id)
+        na, pa, va = node(int(a))
+        nb, pb, vb = node(int(b))
         shaft_end = nb.kind == "ambient" and na.kind == "shaft_segment"
-        for side, n in (("a", na), ("b", nb)):
-            for key, v in (("body", n.body), ("part", n.part), ("kind", n.kind),
-                           ("role", _role(n)), ("node", n.name)):
-                cols[f"{key}_{side}"].append(v)
-        cols["area_m2"].append(float(area))
-        cols["distance_m"].append(_distance(na, nb, pa, pb, registry, centroids, wall, gearbox))
-        cols["orientation"].append(orient)
-        cols["characteristic_length_m"].append(2.0 * pa.r_out if shaft_end else math.nan)
-        cols["radius_m"].append(pa.r_out if pa is not None else math.nan)
-        cols["perimeter_m"].append(2.0 * math.pi * pa.r_out if shaft_end else math.nan)
-        cols["fin_length_m"].append(pa.length if shaft_end else math.nan)
+        for lst, v in zip(lists_a, va, strict=True):
+            lst.append(v)
+        for lst, v in zip(lists_b, vb, strict=True):
+            lst.append(v)
+        area_l.append(float(area))
+        dist_l.append(_distance(na, nb, pa, pb, registry, centroids, wall, gearbox))
+        orient_l.append(orient)
+        char_l.append(2.0 * pa.r_out if shaft_end else math.nan)
+        rad_l.append(pa.r_out if pa is not None else math.nan)
+        per_l.append(2.0 * math.pi * pa.r_out if shaft_end else math.nan)
+        fin_l.append(pa.length if shaft_end else math.nan)
     # characteristic lengths of housing faces towards ambient, per segment and orientation
     amb = np.array([ka == "housing_segment" and kb == "ambient"
                     for ka, kb in zip(cols["kind_a"], cols["kind_b"], strict=True)], dtype=bool)
@@ -405,18 +437,25 @@ def _describe(t: pd.DataFrame, registry, centroids, wall: float, gearbox) -> pd.
     return pd.DataFrame({c: [v[i] for i in order] for c, v in cols.items()})
 
 
-def contacts_by_node(table: pd.DataFrame) -> dict[str, list[dict]]:
+def contacts_by_node(table: pd.DataFrame, columns=None) -> dict[str, list[dict]]:
     """Rows of the contact table per node name, each seen from that node.
 
-    Every entry is the row as a dict plus ``other``, ``other_kind``, ``other_role`` and
-    ``other_body`` (the node on the other side).
+    Every entry is the row as a dict (of the ``columns``, default all) plus ``other``,
+    ``other_kind``, ``other_role`` and ``other_body`` (the node on the other side), in the
+    order of the rows, the row's ``a`` side before its ``b`` side.
     """
     out: dict[str, list[dict]] = {}
-    cols = list(table.columns)
-    for vals in zip(*(table[c].tolist() for c in cols), strict=True):
+    cols = list(table.columns) if columns is None else list(columns)
+    side = {f"{k}_{s}": table[f"{k}_{s}"].tolist() for k in ("node", "kind", "role", "body")
+            for s in "ab"}
+    ends = [(me, [side[f"node_{me}"], side[f"node_{you}"], side[f"kind_{you}"],
+                  side[f"role_{you}"], side[f"body_{you}"]]) for me, you in (("a", "b"),
+                                                                              ("b", "a"))]
+    data = [table[c].tolist() for c in cols]
+    for i, vals in enumerate(zip(*data, strict=True) if data else ((),) * len(table)):
         r = dict(zip(cols, vals, strict=True))
-        for me, you in (("a", "b"), ("b", "a")):
-            d = dict(r, other=r[f"node_{you}"], other_kind=r[f"kind_{you}"],
-                     other_role=r[f"role_{you}"], other_body=r[f"body_{you}"])
-            out.setdefault(r[f"node_{me}"], []).append(d)
+        for _, (me, you, kind, role, body) in ends:
+            d = dict(r, other=you[i], other_kind=kind[i], other_role=role[i],
+                     other_body=body[i])
+            out.setdefault(me[i], []).append(d)
     return out

@@ -83,7 +83,7 @@ def _flange(cfg, gearbox, elements, registry, arrangement, out: dict) -> None:
     lat = arrangement.lateral
     cut = lat[(lat["y0"] <= y) & (lat["y1"] > y)]
     per: dict[str, float] = {}
-    for a, b, area, y0, y1 in zip(cut["a"], cut["b"], cut["area_m2"], cut["y0"], cut["y1"],
+    for a, b, area, y0, y1 in zip(*(cut[c].tolist() for c in ("a", "b", "area_m2", "y0", "y1")),
                                   strict=True):
         pair = {registry[int(a)].kind, registry[int(b)].kind}
         if pair == {"housing_segment", "ambient"}:
@@ -138,11 +138,12 @@ def apply_feature_areas(contacts, features: dict):
     if not features:
         return contacts
     tab = contacts.copy()
-    amb = (tab["kind_a"] == "housing_segment") & (tab["kind_b"] == "ambient")
+    amb = ((tab["kind_a"].to_numpy(dtype=object) == "housing_segment")
+           & (tab["kind_b"].to_numpy(dtype=object) == "ambient"))
     area = tab["area_m2"].to_numpy(dtype=float).copy()
     node_a, orientation = tab["node_a"].to_numpy(), tab["orientation"].to_numpy()
     by_segment: dict[str, list[int]] = {}
-    for i in np.flatnonzero(amb.to_numpy()):
+    for i in np.flatnonzero(amb):
         by_segment.setdefault(node_a[i], []).append(int(i))
     for seg, d in features.items():
         rows = np.array(by_segment.get(seg, []), dtype=np.int64)

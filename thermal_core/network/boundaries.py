@@ -75,9 +75,8 @@ class BoundarySet:
             return nodes_all
         extra = pd.DataFrame(self.nodes, columns=[c for c in nodes_all.columns
                                                   if c != "node_id"])
-        df = pd.concat([nodes_all.iloc[:-1].drop(columns="node_id"), extra,
-                        nodes_all.iloc[-1:].drop(columns="node_id")], ignore_index=True)
-        df.insert(0, "node_id", np.arange(1, len(df) + 1))
+        df = pd.concat([nodes_all.iloc[:-1], extra, nodes_all.iloc[-1:]], ignore_index=True)
+        df["node_id"] = np.arange(1, len(df) + 1)  # the first column, renumbered
         return df
 
     def contact_table(self, contacts: pd.DataFrame) -> pd.DataFrame:
@@ -85,11 +84,16 @@ class BoundarySet:
         vertical faces to ambient, and the boundary contacts appended."""
         if not (self.contacts or self.drop or self.covered):
             return contacts
-        ct = contacts.drop(index=list(self.drop)).copy()
-        for seg, area in self.covered.items():
-            sel = ((ct["node_a"] == seg) & (ct["role_b"] == "ambient")
-                   & (ct["orientation"] == "vertical"))
-            ct.loc[sel, "area_m2"] = np.maximum(ct.loc[sel, "area_m2"] - area, 0.0)
+        ct = contacts[~contacts.index.isin(list(self.drop))].copy()
+        if self.covered:
+            face = ((ct["role_b"].to_numpy(dtype=object) == "ambient")
+                    & (ct["orientation"].to_numpy(dtype=object) == "vertical"))
+            node_a = ct["node_a"].to_numpy(dtype=object)
+            area_m2 = ct["area_m2"].to_numpy(dtype=float, copy=True)
+            for seg, area in self.covered.items():
+                sel = face & (node_a == seg)
+                area_m2[sel] = np.maximum(area_m2[sel] - area, 0.0)
+            ct["area_m2"] = area_m2
         return pd.concat([ct, pd.DataFrame(self.contacts)], ignore_index=True)
 
     def fixed_C(self, names) -> np.ndarray:
@@ -134,18 +138,19 @@ def _contact(a: str, role_a: str, b: str, role_b: str, area: float, **kw) -> dic
 def _shaft_end(cfg, geo, nodes_all: pd.DataFrame, side: str):
     """(contact index, row, node row) of the input shaft's protruding end on ``side``."""
     ct = geo.contacts
-    shaft_of = dict(zip(nodes_all["name"], nodes_all["element"], strict=True))
-    y_of = dict(zip(nodes_all["name"], nodes_all["y_m"], strict=True))
-    sel = ((ct["role_a"] == "shaft_segment") & (ct["role_b"] == "ambient")
-           & (ct["node_a"].map(shaft_of) == cfg.input_shaft))
-    fins = [(i, ct.loc[i]) for i in ct.index[sel.to_numpy()]]
+    names = nodes_all["name"].tolist()
+    shaft_of = dict(zip(names, nodes_all["element"].tolist(), strict=True))
+    y_of = dict(zip(names, nodes_all["y_m"].tolist(), strict=True))
+    fins = [(i, a) for i, a, ra, rb in zip(ct.index, ct["node_a"].tolist(),
+                                           ct["role_a"].tolist(), ct["role_b"].tolist(),
+                                           strict=True)
+            if ra == "shaft_segment" and rb == "ambient" and shaft_of.get(a) == cfg.input_shaft]
     if not fins:
         raise ConfigError("boundaries.input_shaft.kind", cfg.boundaries.input_shaft.kind,
                           f"shaft {cfg.input_shaft!r} has no end outside the housing")
     pick = min if side == "y_min" else max
-    i, r = pick(fins, key=lambda f: y_of[f[1]["node_a"]])
-    node = nodes_all.loc[nodes_all["name"] == r["node_a"]].iloc[0]
-    return i, r, node
+    i, a = pick(fins, key=lambda f: y_of[f[1]])
+    return i, ct.loc[i], nodes_all.iloc[names.index(a)]
 
 
 def _input_shaft(cfg, geo, nodes_all, taken: set, motor_nodes=frozenset()) -> BoundarySet:
@@ -267,7 +272,7 @@ def boundary_set(gearbox, geo, nodes_all: pd.DataFrame, du=None) -> BoundarySet:
     hooks = frozenset(r["name"] for r in du.nodes) if du is not None else frozenset()
     parts = []
     if cfg.boundaries.input_shaft.kind != "none":
-        parts.append(_input_shaft(cfg, geo, nodes_all, set(nodes_all["name"]), hooks))
+        parts.append(_input_shaft(cfg, geo, nodes_all, set(nodes_all["name"].tolist()), hooks))
     if cfg.boundaries.mounting_flange.kind != "none":
         parts.append(_mounting_flange(cfg, geo, hooks))
     if du is not None:

@@ -18,6 +18,7 @@ the rotating part). Modelling choices:
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -25,6 +26,7 @@ import pandas as pd
 
 from thermal_core.correlations.rotating import BEARING_OIL_CONSTANTS
 from thermal_core.geometry.contacts import rolling_elements
+from thermal_core.geometry.rows import records
 from thermal_core.network.conductances import ORIENTATIONS, LinkTable
 from thermal_core.network.types import ConnectionType, type_name, type_of
 
@@ -162,7 +164,7 @@ def _motor_air(lk: _Link) -> None:
 
 
 def _thin_joint(lk: _Link) -> None:
-    if not np.isfinite(lk.row["length_m"]):
+    if not math.isfinite(lk.row["length_m"]):
         lk.row["length_m"] = _THIN_JOINT_M
 
 
@@ -235,19 +237,26 @@ def link_table(gearbox, geo, nodes_all: pd.DataFrame, info: dict, col: dict,
     f = {k: np.full(m, np.nan) for k in _FLOAT_FIELDS}
     ii = {k: np.full(m, -1, dtype=np.int64) for k in _INT_FIELDS}
     ctx = {"cfg": cfg, "info": info, "col": col, "oil_index": oil_index, "stir": stir,
-           "ids": dict(zip(nodes_all["name"], nodes_all["node_id"], strict=True)),
-           "kcond": dict(zip(nodes_all["name"], nodes_all["k_W_per_mK"], strict=True))}
+           "ids": dict(zip(nodes_all["name"].tolist(), nodes_all["node_id"].tolist(),
+                           strict=True)),
+           "kcond": dict(zip(nodes_all["name"].tolist(), nodes_all["k_W_per_mK"].tolist(),
+                             strict=True))}
     rows = []
-    for r, c in enumerate(ct.itertuples(index=False)):
-        t = type_of(c.role_a, c.role_b)
+    types: dict[tuple, tuple] = {}  # (role a, role b) -> (type, id, name, rules)
+    ids = ctx["ids"]
+    for r, c in enumerate(records(ct)):
+        typ = types.get((c.role_a, c.role_b))
+        if typ is None:
+            t = type_of(c.role_a, c.role_b)
+            typ = types[(c.role_a, c.role_b)] = (int(t), type_name(t), LINK_RULES.get(t, ()))
         a, b = c.node_a, c.node_b
-        row = {"node_a": ctx["ids"][a], "node_b": ctx["ids"][b], "name_a": a, "name_b": b,
-               "type_id": int(t), "type_name": type_name(t), "area_m2": float(c.area_m2),
-               "length_m": float(c.distance_m) if np.isfinite(c.distance_m) else np.nan}
+        row = {"node_a": ids[a], "node_b": ids[b], "name_a": a, "name_b": b,
+               "type_id": typ[0], "type_name": typ[1], "area_m2": float(c.area_m2),
+               "length_m": float(c.distance_m) if math.isfinite(c.distance_m) else np.nan}
         rows.append(row)
         lk = _Link(r, c, {c.role_a: a, c.role_b: b}, f, ii, row, ctx)
         _common(lk, a, b)
-        for rule in LINK_RULES.get(t, ()):
+        for rule in typ[2]:
             rule(lk)
     links = pd.DataFrame(rows)
     ii["shaft"] = np.maximum(ii["shaft"], 0)
