@@ -56,7 +56,7 @@ class GearboxModel:
     --------
     >>> m = GearboxModel("vw_id3")
     >>> m.network.n, len(m.network.links)
-    (91, 261)
+    (94, 267)
     """
 
     def __init__(self, gearbox, shapes=None) -> None:

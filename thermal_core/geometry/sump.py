@@ -46,7 +46,7 @@ def gear_immersion(level, tip_bottom, tip_diameter):
     as heights) and for the oil in the chambers at every step
     (:func:`thermal_core.oil_state.oil_state`, heights above the chamber floor).
 
-    >>> float(gear_immersion(0.05, 0.02, 0.2))
+    >>> round(float(gear_immersion(0.05, 0.02, 0.2)), 12)
     0.03
     """
     return np.clip(level - tip_bottom, 0.0, tip_diameter)
