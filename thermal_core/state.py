@@ -150,12 +150,29 @@ def _node_powers(model, omega_in, torque_in, immersion_m, T_gear_C, T_bearing_C,
 
 
 def _add_columns(out: np.ndarray, cols: np.ndarray, values: np.ndarray) -> None:
-    """``out[:, cols] += values`` with repeated columns summed (``np.add.at``, which is an
-    order of magnitude slower, only where a column repeats)."""
-    if np.unique(cols).size == cols.size:
-        out[:, cols] += values
-    else:
-        np.add.at(out, (slice(None), cols), values)
+    """``out[:, cols] += values`` with repeated columns summed in the order they occur, as
+    ``np.add.at`` sums them (an order of magnitude slower): where a column repeats, one
+    fancy-indexed ``+=`` per occurrence (the first occurrence of every column, then the
+    second, ...), so every element gets the same additions in the same order."""
+    for sel in _occurrence_rounds(cols):
+        if sel is None:
+            out[:, cols] += values
+        else:
+            out[:, cols[sel]] += values[:, sel]
+
+
+def _occurrence_rounds(cols: np.ndarray) -> list:
+    """Positions of the first occurrences of the columns in ``cols``, of the second, ...
+    (``[None]``: every column occurs once)."""
+    cols = np.asarray(cols)
+    order = np.argsort(cols, kind="stable")
+    s = cols[order]
+    if s.size < 2 or bool(np.all(s[1:] != s[:-1])):
+        return [None]
+    start = np.flatnonzero(np.r_[True, s[1:] != s[:-1]])
+    rank = np.empty(cols.size, dtype=np.int64)
+    rank[order] = np.arange(cols.size) - np.repeat(start, np.diff(np.r_[start, cols.size]))
+    return [np.flatnonzero(rank == r) for r in range(int(rank.max()) + 1)]
 
 
 def operating_state(model, load, T_C, *, ambient_C: float | None = None,

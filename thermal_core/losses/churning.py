@@ -158,6 +158,41 @@ def churning_moment_coefficient_changenet_2011(
     Changenet, C., Leprince, G., Ville, F., Velex, P., "A note on flow regimes and churning
     loss modeling", J. Mech. Des. 133 (2011) 121009, doi:10.1115/1.4005330.
     """
+    fast = _compiled_coefficient(omega, R_p, b, m, h, V0, nu, g)
+    if fast is not None:
+        return fast
+    return _churning_coefficient_numpy(omega, R_p, b, m, h, V0, nu, g)
+
+
+def _compiled_coefficient(omega, R_p, b, m, h, V0, nu, g):
+    """:func:`churning_moment_coefficient_changenet_2011` by the compiled kernel
+    :func:`~thermal_core.losses.kernels.churning_coefficient_kernel` (the same operations,
+    the same numbers) for the loss model's arrays: ``omega``, ``h``, ``nu`` of shape
+    (steps, n_gears), ``R_p``, ``b``, ``m`` of shape (n_gears,), ``V0`` and ``g`` scalars;
+    None for other shapes (then the numpy function)."""
+    arrays = [np.asarray(x) for x in (omega, h, nu, R_p, b, m, V0)]
+    if not (arrays[0].ndim == 2 and all(x.shape == arrays[0].shape for x in arrays[1:3])
+            and all(x.shape == arrays[0].shape[1:] for x in arrays[3:6])
+            and arrays[6].ndim == 0 and np.ndim(g) == 0
+            and all(x.dtype.kind == "f" for x in arrays[:6])):
+        return None
+    from thermal_core.losses.kernels import churning_coefficient_kernel
+
+    w, hh, nn, R_p, b, m = (np.ascontiguousarray(x, dtype=float) for x in arrays[:6])
+    D = 2.0 * R_p  # the per-gear factors as the numpy function forms them
+    VD = np.asarray(V0, dtype=float) / D**3
+    bD = b / D
+    out = np.empty(w.shape)
+    churning_coefficient_kernel(w, hh, nn, R_p, b, np.cbrt(R_p * b * m), VD**0.1, VD**-0.35,
+                                bD**0.21, bD**0.85, float(g), float(OMEGA_STANDSTILL),
+                                float(RE_CRITICAL), float(UPSILON_LOW),
+                                1.0 / (UPSILON_HIGH - UPSILON_LOW), out)
+    return out
+
+
+def _churning_coefficient_numpy(omega, R_p, b, m, h, V0, nu, g):
+    """The numpy form of :func:`churning_moment_coefficient_changenet_2011` (the reference
+    of the compiled kernel; any shapes that broadcast)."""
     R_p = np.asarray(R_p, dtype=float)
     w_abs = np.abs(np.asarray(omega, dtype=float))
     hc = _clipped_depth(h, R_p)

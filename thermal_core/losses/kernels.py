@@ -17,6 +17,11 @@ bearing loads of a shaft with more than one force point stay with numpy: their m
 are matrix-vector products (BLAS, whose rounding depends on its kernels and the memory
 layout), see :class:`thermal_core.losses.batch.ShaftLoads`.
 
+The churning moment coefficient of Changenet et al. (2011) of the per-gear arrays of the
+loss model (:func:`churning_coefficient_kernel`) restates
+:func:`thermal_core.losses.churning.churning_moment_coefficient_changenet_2011` in the same
+way (its per-gear factors computed by numpy as there).
+
 Every function is compiled with ``@njit(cache=True)``; :func:`warm_loss_kernels` compiles
 (or loads) them ahead of a simulation (``make install`` via
 :mod:`thermal_core.solver.warm`).
@@ -43,6 +48,7 @@ __all__ = [
     "SKF_KIND_FOUR_POINT",
     "SKF_KIND_TAPERED",
     "bearing_loads_kernel",
+    "churning_coefficient_kernel",
     "skf2004_group_powers",
     "warm_loss_kernels",
 ]
@@ -180,6 +186,77 @@ def bearing_loads_kernel(T, d_w, tan_a, axial, cos_p, sin_p, shaft_pt, shaft_rul
             Fa[i, bB] = 0.0 if on_A else mag
 
 
+@njit(cache=True, inline="always", error_model="numpy")
+def _npmax(a, b):  # pragma: no cover - compiled
+    """``np.maximum`` of two floats (NaN propagates)."""
+    if a != a:
+        return a
+    if b != b:
+        return b
+    return a if a >= b else b
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _npmin(a, b):  # pragma: no cover - compiled
+    """``np.minimum`` of two floats (NaN propagates)."""
+    if a != a:
+        return a
+    if b != b:
+        return b
+    return a if a <= b else b
+
+
+@njit(cache=True, error_model="numpy")
+def churning_coefficient_kernel(omega, h, nu, R_p, b, cb, VD_low, VD_high, bD_low, bD_high,
+                                g, w_standstill, re_critical, ups_low, ups_scale,
+                                out):  # pragma: no cover - compiled
+    """Churning moment coefficient C_m [-] of Changenet et al. (2011) into ``out``.
+
+    Per step and gear (``omega``, ``h`` [m], ``nu`` [m2/s] of shape (steps, n_gears); the
+    per-gear ``R_p``, ``b`` [m]): Re = |omega| R_p b / nu, Fr = omega^2 R_p / g, Upsilon =
+    omega^2 (R_p b m)^(1/3) (``cb`` = cbrt(R_p b m)), h/D with D = 2 R_p and h clipped to
+    [0, 2 R_p];
+
+    - Upsilon < 750: k (h/D)^0.45 (V0/D^3)^0.1 Fr^-0.6 (b/D)^0.21, k = 1.366 Re^-0.21 below
+      Re 4000, else 0.239;
+    - Upsilon > 1250: k (h/D)^0.1 (V0/D^3)^-0.35 Fr^-0.88 (b/D)^0.85, k = 20.797 Re^-0.21
+      below Re 4000, else 3.644;
+    - linear in Upsilon between (weight (Upsilon - 750) ``ups_scale``, ``ups_scale`` = 1/500);
+
+    0 where |omega| <= ``w_standstill`` or h <= 0 (Changenet, Leprince, Ville, Velex,
+    J. Mech. Des. 133 (2011) 121009; the table and sources of
+    :func:`thermal_core.losses.churning.churning_moment_coefficient_changenet_2011`, whose
+    operations these are, in its order). ``VD_low``, ``VD_high``, ``bD_low``, ``bD_high``:
+    (V0/D^3)^0.1, (V0/D^3)^-0.35, (b/D)^0.21, (b/D)^0.85 per gear.
+    """
+    for i in range(omega.shape[0]):
+        for j in range(omega.shape[1]):
+            Rp = R_p[j]
+            w_abs = abs(omega[i, j])
+            hc = _npmin(_npmax(h[i, j], 0.0), 2.0 * Rp)
+            active = (w_abs > w_standstill) and (hc > 0.0)
+            w_s = w_abs if active else 1.0
+            h_s = hc if active else Rp
+            D = 2.0 * Rp
+            Re = w_s * Rp * b[j] / nu[i, j]
+            w2 = w_s * w_s
+            Fr = w2 * Rp / g
+            ups = w2 * cb[j]
+            hD = h_s / D
+            re_term = Re ** -0.21
+            if Re < re_critical:
+                k_low = 1.366 * re_term
+                k_high = 20.797 * re_term
+            else:
+                k_low = 0.239
+                k_high = 3.644
+            c_low = k_low * hD ** 0.45 * VD_low[j] * Fr ** -0.6 * bD_low[j]
+            c_high = k_high * hD ** 0.1 * VD_high[j] * Fr ** -0.88 * bD_high[j]
+            wt = _npmin(_npmax((ups - ups_low) * ups_scale, 0.0), 1.0)
+            C_m = c_low + wt * (c_high - c_low)
+            out[i, j] = C_m if active else 0.0
+
+
 def warm_loss_kernels() -> tuple:
     """Compile (or load from the cache) every kernel of this module with the argument types
     of a simulation; returns the kernels (their ``stats`` count the cache hits and misses)."""
@@ -196,4 +273,7 @@ def warm_loss_kernels() -> tuple:
                              np.zeros(1, dtype=np.int64), np.array([[0, 1]], dtype=np.int64),
                              np.zeros(1, dtype=np.bool_), one, one, one, *F, z2.copy(),
                              z2.copy())
-    return skf2004_group_powers, bearing_loads_kernel
+    c1 = np.ones(2)
+    churning_coefficient_kernel(z2 + 1.0, z2 + 1e-3, z2 + 1e-5, c1, c1, c1, c1, c1, c1, c1,
+                                9.81, 1e-6, 4000.0, 750.0, 0.002, z2.copy())
+    return skf2004_group_powers, bearing_loads_kernel, churning_coefficient_kernel

@@ -197,3 +197,40 @@ def test_viscosity_decreases_with_temperature(nu40, ratio, T1, dT):
     assert oil.nu_m2_s(T1 + dT) < oil.nu_m2_s(T1)
     assert oil.nu_m2_s(T1 + dT) > 0.0
     assert oil.rho(T1 + dT) < oil.rho(T1)
+
+
+def _walther_numpy(oil, T):
+    """The numpy expression of Lubricant.nu_m2_s (the reference of the compiled kernel)."""
+    A, B = oil.walther_constants()
+    return (10.0 ** (10.0 ** (A - B * np.log10(T))) - oil.walther_c) * 1e-6
+
+
+@pytest.mark.parametrize("name", available_lubricants())
+def test_compiled_viscosity_is_the_numpy_expression(name):
+    oil = get_lubricant(name)
+    rng = np.random.default_rng(11)
+    T = rng.uniform(240.0, 420.0, (300, 7))
+    nu = oil.nu_m2_s(T)
+    ref = _walther_numpy(oil, T)
+    np.testing.assert_allclose(nu, ref, rtol=1e-13, atol=0.0)
+    # bitwise on this machine's libm (numpy's AVX-512 versions may differ in the last bit)
+    assert np.count_nonzero(nu != ref) <= T.size // 100
+    # other layouts and shapes: the same values in the same shape
+    for Tx in (T.T, T[:, ::2], T[0], T.reshape(30, 10, 7)):
+        np.testing.assert_array_equal(oil.nu_m2_s(Tx), oil.nu_m2_s(np.array(Tx)))
+        assert oil.nu_m2_s(Tx).shape == Tx.shape
+    s = oil.nu_m2_s(330.0)  # a scalar takes the numpy expression
+    assert np.ndim(s) == 0 and s == _walther_numpy(oil, 330.0)
+    assert oil.nu_m2_s(np.empty((0, 3))).shape == (0, 3)
+
+
+def test_warm_lubricant_kernels_cover_the_viscosity():
+    from thermal_core.lubricant.kernels import walther_nu_m2_s, warm_lubricant_kernels
+
+    assert warm_lubricant_kernels() == (walther_nu_m2_s,)
+    before = len(walther_nu_m2_s.signatures)
+    oil = get_lubricant("vw_id3_ev_oil_70w75")
+    for T in (np.full(3, 330.0), np.full((4, 5), 330.0), np.full((4, 5), 330.0).T,
+              np.array([330], dtype=np.int64) * 1.0):
+        oil.nu_m2_s(T)
+    assert len(walther_nu_m2_s.signatures) == before  # nothing compiled in a simulation

@@ -21,11 +21,16 @@ from thermal_core.gearbox import build_gearbox, load_gearbox
 from thermal_core.load_case import LoadSteps
 from thermal_core.losses.batch import BearingPasses, ShaftLoads, skf2004_group_constants
 from thermal_core.losses.bearings import BEARING_TYPES, bearing_torque_skf2004
+from thermal_core.losses.churning import (
+    _churning_coefficient_numpy,
+    churning_moment_coefficient_changenet_2011,
+)
 from thermal_core.losses.elements import bearing_groups
 from thermal_core.losses.evaluation import bearing_powers
 from thermal_core.losses.gearbox_losses import LossModel
 from thermal_core.losses.kernels import (
     bearing_loads_kernel,
+    churning_coefficient_kernel,
     skf2004_group_powers,
     warm_loss_kernels,
 )
@@ -220,7 +225,7 @@ def test_node_powers_stacked_equals_one_by_one(steps):
 
 def test_warm_loss_kernels_cover_the_evaluation():
     kernels = warm_loss_kernels()
-    assert kernels == (skf2004_group_powers, bearing_loads_kernel)
+    assert kernels == (skf2004_group_powers, bearing_loads_kernel, churning_coefficient_kernel)
     before = [len(k.signatures) for k in kernels]
     lm = _model().loss_model
     rng = np.random.default_rng(5)
@@ -246,3 +251,37 @@ def test_step_terms_raise_as_the_evaluations_one_by_one():
         step_terms(m, ld, T, 24.0)
     assert str(stacked.value) == str(one_by_one.value)
     assert "703.15" in str(stacked.value)
+
+
+def _churning_inputs(rng, steps, n_gears=4):
+    """Speeds over standstill and every regime, depths below 0 to above 2 R_p, viscosities
+    across the laminar and turbulent rows."""
+    w = rng.choice([-1.0, 1.0], (steps, n_gears)) * 10 ** rng.uniform(-7, 3.5, (steps, n_gears))
+    w[rng.random((steps, n_gears)) < 0.05] = 0.0
+    R_p = rng.uniform(0.02, 0.15, n_gears)
+    h = rng.uniform(-0.01, 0.35, (steps, n_gears))
+    nu = 10 ** rng.uniform(-6, -3.5, (steps, n_gears))
+    return (w, R_p, rng.uniform(0.01, 0.05, n_gears), rng.uniform(1e-3, 3e-3, n_gears), h,
+            rng.uniform(5e-4, 3e-3), nu)
+
+
+@pytest.mark.parametrize("steps", [1, 3, 400])
+def test_churning_coefficient_compiled_matches_numpy(steps):
+    rng = np.random.default_rng(steps)
+    for _ in range(20):
+        args = _churning_inputs(rng, steps)
+        fast = churning_moment_coefficient_changenet_2011(*args)
+        ref = _churning_coefficient_numpy(*args, 9.80665)
+        assert_same(fast, ref)
+        assert np.count_nonzero(fast != ref) <= fast.size // 100  # bitwise on libm
+        assert np.count_nonzero(ref == 0.0) == np.count_nonzero(fast == 0.0)
+
+
+def test_churning_coefficient_other_shapes_take_numpy():
+    rng = np.random.default_rng(3)
+    w, R_p, b, m, h, V0, nu = _churning_inputs(rng, 5, 1)
+    for shaped in ((w[:, 0], R_p[0], b[0], m[0], h[:, 0], V0, nu[:, 0]),  # 1-D, scalars
+                   (w, R_p, b, m, h, V0, float(nu[0, 0])),  # scalar viscosity
+                   (w[0, 0], R_p[0], b[0], m[0], h[0, 0], V0, nu[0, 0])):  # scalars
+        fast = churning_moment_coefficient_changenet_2011(*shaped)
+        np.testing.assert_array_equal(fast, _churning_coefficient_numpy(*shaped, 9.80665))
