@@ -171,20 +171,39 @@ def predict_trajectory(model, ld: LoadState, cap: np.ndarray, T_start: float, am
 
 def slice_load(ld: LoadState, a: int, b: int) -> LoadState:
     """Steps ``a`` to ``b - 1`` of a load state (time grid ``a`` to ``b``): every per-step
-    array of the load steps and of the oil state cut to those steps."""
+    array of the load steps, the oil state and the loss model's first load pass cut to
+    those steps (a window of one step of a longer load leaves the first pass to the loss
+    model: numpy's matrix-vector products of one row take another code path than those of
+    several rows)."""
     n = ld.steps.steps
     steps = dataclasses.replace(_cut(ld.steps, a, b, n), time_s=ld.steps.time_s[a:b + 1])
-    return LoadState(steps, ld.omega[a:b], _cut(ld.oil, a, b, n))
+    lossless = ld.lossless
+    if lossless is not None:
+        lossless = _cut(lossless, a, b, n) if (b - a >= 2 or n < 2) else None
+    return LoadState(steps, ld.omega[a:b], _cut(ld.oil, a, b, n), lossless)
 
 
 def _cut(obj, a: int, b: int, n: int):
-    """``obj`` with every array field of ``n`` rows cut to rows ``a:b``."""
+    """``obj`` with every array of ``n`` rows cut to rows ``a:b``: the fields of a
+    dataclass and the items of a tuple, nested; an ``int`` field named ``steps`` (a row
+    count) becomes ``b - a`` when it is ``n``."""
+    if isinstance(obj, np.ndarray):
+        return obj[a:b] if obj.ndim >= 1 and obj.shape[0] == n else obj
+    if isinstance(obj, tuple):
+        return tuple(_cut(v, a, b, n) for v in obj)
+    if not dataclasses.is_dataclass(obj) or isinstance(obj, type):
+        return obj
     cut = {}
     for f in dataclasses.fields(obj):
         v = getattr(obj, f.name)
-        if isinstance(v, np.ndarray) and v.ndim >= 1 and v.shape[0] == n:
-            cut[f.name] = v[a:b]
-    return dataclasses.replace(obj, **cut)
+        if f.name == "steps" and isinstance(v, int) and v == n:
+            cut[f.name] = b - a
+        elif isinstance(v, (np.ndarray, tuple)) or (dataclasses.is_dataclass(v)
+                                                    and not isinstance(v, type)):
+            w = _cut(v, a, b, n)
+            if w is not v:
+                cut[f.name] = w
+    return dataclasses.replace(obj, **cut) if cut else obj
 
 
 def fine_grid(t: np.ndarray, s: int) -> np.ndarray:

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from thermal_core.errors import InputError
+from thermal_core.errors import ConfigError, InputError
 from thermal_core.load_case import LoadSteps
 from thermal_core.network.conductances import ConductanceState, evaluate_conductances
 from thermal_core.network.enthalpy import capacity_flows
@@ -36,11 +36,14 @@ CAPACITY_TEMPERATURE_K = 313.15
 
 @dataclass(frozen=True, eq=False)
 class LoadState:
-    """The temperature-independent state of every step: speeds and oil distribution."""
+    """The temperature-independent state of every step: speeds and oil distribution, and
+    the loss model's first (lossless) load pass (:mod:`thermal_core.losses.lossless`;
+    None: the loss model evaluates it)."""
 
     steps: LoadSteps
     omega: np.ndarray                 # (steps, n_shafts) [rad/s]
     oil: OilState
+    lossless: object = None           # LosslessPass of the steps or None
 
 
 @dataclass(frozen=True, eq=False)
@@ -68,7 +71,20 @@ def load_state(model, steps: LoadSteps) -> LoadState:
     gb, net = model.gearbox, model.network
     speeds = gb.shaft_speeds(steps.input_speed_rad_s)
     omega = np.column_stack([speeds[s] for s in net.shafts])
-    return LoadState(steps, omega, oil_state(gb, model.oil_layout, omega, net.shaft_column))
+    return LoadState(steps, omega, oil_state(gb, model.oil_layout, omega, net.shaft_column),
+                     _lossless_pass(model, steps))
+
+
+def _lossless_pass(model, steps: LoadSteps):
+    """The loss model's first load pass of the steps, None where it has none or raises
+    (then the evaluation raises it as before)."""
+    lossless_pass = getattr(model.loss_model, "lossless_pass", None)
+    if lossless_pass is None:
+        return None
+    try:
+        return lossless_pass(steps.input_speed_rad_s, steps.input_torque_Nm)
+    except (InputError, ConfigError):
+        return None
 
 
 def oil_properties(lubricant, T_oil_K: np.ndarray) -> dict:
@@ -99,7 +115,7 @@ def node_powers(model, load: LoadState, T_C: np.ndarray):
     ls, net = load.steps, model.network
     return _node_powers(model, ls.input_speed_rad_s, ls.input_torque_Nm, load.oil.immersion_m,
                         *(T_C[:, c] for c in (net.gear_oil_node, net.bearing_node,
-                                              net.seal_node)), T_C)
+                                              net.seal_node)), T_C, load.lossless)
 
 
 def node_powers_stacked(model, load: LoadState, T_fields) -> list:
@@ -124,22 +140,24 @@ def node_powers_stacked(model, load: LoadState, T_fields) -> list:
     T_el = [np.concatenate([T[:, c] for T in T_fields])
             for c in (net.gear_oil_node, net.bearing_node, net.seal_node)]
     T_all = np.concatenate(T_fields) if model.drive_unit is not None else None
+    lossless = None if load.lossless is None else load.lossless.tile(k)
     res, P = _node_powers(model, np.tile(ls.input_speed_rad_s, k),
                           np.tile(ls.input_torque_Nm, k),
-                          np.tile(load.oil.immersion_m, (k, 1)), *T_el, T_all)
+                          np.tile(load.oil.immersion_m, (k, 1)), *T_el, T_all, lossless)
     return [(res.take_rows(slice(i * steps, (i + 1) * steps)), P[i * steps:(i + 1) * steps])
             for i in range(k)]
 
 
 def _node_powers(model, omega_in, torque_in, immersion_m, T_gear_C, T_bearing_C, T_seal_C,
-                 T_C):
+                 T_C, lossless=None):
     """Component losses and node powers [W] of the rows of the input speed and torque, the
     immersion depths (rows, n_gears), the temperatures of the gears' oil spaces, the
     bearing and the seal nodes [C] and the node temperatures ``T_C`` (rows, n; read by the
-    drive unit only)."""
+    drive unit only); ``lossless`` the loss model's first load pass of the rows or None."""
     net, lm = model.network, model.loss_model
+    kw = {} if lossless is None else {"lossless": lossless}
     res = lm.evaluate(omega_in, torque_in, T_gear_C + _ZERO_C, immersion_m=immersion_m,
-                      T_bearing_K=T_bearing_C + _ZERO_C, T_seal_K=T_seal_C + _ZERO_C)
+                      T_bearing_K=T_bearing_C + _ZERO_C, T_seal_K=T_seal_C + _ZERO_C, **kw)
     names, P = model.allocator.allocate(res)
     P_nodes = np.zeros((len(omega_in), net.n))
     _add_columns(P_nodes, net.index_of(names), P)

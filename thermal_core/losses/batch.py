@@ -6,7 +6,9 @@ mesh and bearing losses over the same steps; only the mesh torques change from p
 that depends on the speeds and the oil viscosities alone (the SKF 2004 factors phi_ish
 phi_rs, (nu n)^0.6 and mu_sl, the drag and seal moments, |omega|) and, per pass, the
 load-dependent rest with the compiled kernel
-:func:`thermal_core.losses.kernels.skf2004_group_powers`; :class:`ShaftLoads` gives the
+:func:`thermal_core.losses.kernels.skf2004_group_powers` (the load moments G_rr, G_sl of the
+lossless first pass, which depend on the load only, can come in evaluated once per load:
+:func:`skf2004_pass_moments`); :class:`ShaftLoads` gives the
 bearing loads of a pass with :func:`thermal_core.losses.kernels.bearing_loads_kernel`. The
 constants of both (per bearing and per force point) are built once per model.
 
@@ -44,10 +46,11 @@ from thermal_core.losses.kernels import (
     SKF_KIND_FOUR_POINT,
     SKF_KIND_TAPERED,
     bearing_loads_kernel,
+    skf2004_group_moments,
     skf2004_group_powers,
 )
 
-__all__ = ["BearingPasses", "ShaftLoads", "skf2004_group_constants"]
+__all__ = ["BearingPasses", "ShaftLoads", "skf2004_group_constants", "skf2004_pass_moments"]
 
 #: Keyword options of bearing_torque_skf2004 and their defaults.
 _SKF_OPTIONS = {"V_M": 0.0, "K_rs": 3e-8, "mu_bl": 0.15, "mu_EHL": None, "Y": None,
@@ -138,7 +141,7 @@ class BearingPasses:
             if c is None:
                 self._ref.append(grp)
             else:
-                self._fast.append((grp[1], c["kind"], c["cst"], *self._factors(grp, c)))
+                self._fast.append((k, grp[1], c["kind"], c["cst"], *self._factors(grp, c)))
 
     def _factors(self, grp, c):
         """The step-dependent factors of one group that no load pass changes (the
@@ -155,9 +158,11 @@ class BearingPasses:
             no_load = no_load + skf._seal_moment_skf(bt, D_mm, n, o["d_seal"])
         return tuple(_full(x, n.shape) for x in (n, a, b, mu_sl, 1e-3 * no_load, np.abs(omega)))
 
-    def powers(self, Fr: np.ndarray, Fa: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def powers(self, Fr: np.ndarray, Fa: np.ndarray,
+               moments: tuple | None = None) -> tuple[np.ndarray, np.ndarray]:
         """(total, load-dependent) power loss of every bearing [W], each (steps, n_bearings),
-        at the bearing loads Fr, Fa [N] of one pass."""
+        at the bearing loads Fr, Fa [N] of one pass; ``moments`` the (G_rr, G_sl) of every
+        group at these loads when already evaluated (:func:`skf2004_pass_moments`)."""
         if self._ref:
             P_tot, P_load = bearing_powers(self._ref, self.bearing_model, Fr, Fa, self.w_b,
                                            self.nu_b)
@@ -165,10 +170,40 @@ class BearingPasses:
             P_tot, P_load = np.empty_like(Fr), np.empty_like(Fr)
         if self._fast:
             Fr_c, Fa_c = np.ascontiguousarray(Fr), np.ascontiguousarray(Fa)
-            for idx, kind, cst, n, a, b, mu_sl, no_load_Nm, aw in self._fast:
+            for k, idx, kind, cst, n, a, b, mu_sl, no_load_Nm, aw in self._fast:
+                G = None if moments is None else moments[k]
+                given = G is not None
+                G_rr, G_sl = G if given else (_NO_MOMENTS, _NO_MOMENTS)
                 skf2004_group_powers(kind, Fr_c, Fa_c, idx, n, a, b, mu_sl, no_load_Nm, aw,
-                                     cst, skf._FA_ZERO_N, P_tot, P_load)
+                                     cst, skf._FA_ZERO_N, P_tot, P_load, given, G_rr, G_sl)
         return P_tot, P_load
+
+
+#: Placeholder of the kernel's G_rr, G_sl when they are computed in the kernel.
+_NO_MOMENTS = np.zeros((0, 0))
+
+
+def skf2004_pass_moments(groups, compiled, Fr: np.ndarray, Fa: np.ndarray,
+                         w_b: np.ndarray) -> tuple:
+    """The SKF 2004 load moments (G_rr, G_sl) of every bearing group at the loads Fr, Fa
+    [N] (steps, n_bearings) and speeds ``w_b`` [rad/s], each (steps, group bearings), with
+    :func:`~thermal_core.losses.kernels.skf2004_group_moments`; None for a group the
+    reference evaluates (``compiled`` as for :class:`BearingPasses`)."""
+    out = []
+    Fr_c, Fa_c = np.ascontiguousarray(Fr), np.ascontiguousarray(Fa)
+    for k, grp in enumerate(groups):
+        c = None if compiled is None else compiled[k]
+        if c is None:
+            out.append(None)
+            continue
+        idx = grp[1]
+        n = _full(np.abs(np.asarray(w_b[:, idx], dtype=float)) * _RPM_PER_RAD_S,
+                  (Fr.shape[0], idx.size))
+        G_rr, G_sl = np.empty(n.shape), np.empty(n.shape)
+        skf2004_group_moments(c["kind"], Fr_c, Fa_c, idx, n, c["cst"], skf._FA_ZERO_N, G_rr,
+                              G_sl)
+        out.append((G_rr, G_sl))
+    return tuple(out)
 
 
 class ShaftLoads:

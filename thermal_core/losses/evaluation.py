@@ -30,7 +30,7 @@ from thermal_core.losses.elements import GearData
 from thermal_core.losses.mesh import schlenk_pitch_point_state
 from thermal_core.losses.stages import StageData
 
-__all__ = ["bearing_powers", "gear_no_load_powers", "mesh_powers"]
+__all__ = ["bearing_powers", "gear_no_load_powers", "mesh_pitch_states", "mesh_powers"]
 
 
 def gear_no_load_powers(
@@ -65,19 +65,20 @@ def mesh_powers(
     eta_st: list[np.ndarray],
     mu_model: Callable,
     X_L: float,
+    pitch: tuple | None = None,
 ) -> list[np.ndarray]:
     """Mesh power loss of every stage [W], each of shape (steps,).
 
     ``T_near`` is the torque on the input-side gear of every stage, ``eta_st`` the dynamic
-    viscosity of every stage's oil [Pa s].
+    viscosity of every stage's oil [Pa s]; ``pitch`` the pitch-point states of the stages at
+    these torques when already evaluated (:func:`mesh_pitch_states`).
     """
     out = []
-    for s, tn in zip(stages, T_near, strict=True):
+    if pitch is None:
+        pitch = mesh_pitch_states(stages, T_near, w_in)
+    for s, tn, (F, v, rho_red) in zip(stages, T_near, pitch, strict=True):
         T_p = tn if s.near == "pinion" else tn * s.dw_pinion / s.dw_wheel
         w_p = w_in * s.sf_pinion
-        F, v, rho_red = schlenk_pitch_point_state(
-            T_p, w_p, s.dw_pinion, s.b, s.alpha_wt, s.beta_b, s.u
-        )
         mu = mu_model(F, v, rho_red, eta_st[s.index], s.Ra, X_L)
         out.append(np.abs(T_p * w_p) * mu * s.H_V)
     return out
@@ -102,3 +103,17 @@ def bearing_powers(
         P_load[:, idx] = M.load_Nm * aw
         P_tot[:, idx] = (M.no_load_Nm + M.load_Nm) * aw
     return P_tot, P_load
+
+
+def mesh_pitch_states(stages: list[StageData], T_near: list[np.ndarray],
+                      w_in: np.ndarray) -> list[tuple]:
+    """The Schlenk pitch-point state (line load, sum velocity, reduced radius;
+    :func:`~thermal_core.losses.mesh.schlenk_pitch_point_state`) of every stage at the
+    torques ``T_near`` on the input-side gears, as :func:`mesh_powers` evaluates them."""
+    out = []
+    for s, tn in zip(stages, T_near, strict=True):
+        T_p = tn if s.near == "pinion" else tn * s.dw_pinion / s.dw_wheel
+        w_p = w_in * s.sf_pinion
+        out.append(schlenk_pitch_point_state(T_p, w_p, s.dw_pinion, s.b, s.alpha_wt,
+                                             s.beta_b, s.u))
+    return out

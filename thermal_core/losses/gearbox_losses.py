@@ -74,7 +74,12 @@ from typing import Any
 import numpy as np
 
 from thermal_core.errors import ConfigError, InputError
-from thermal_core.losses.batch import BearingPasses, ShaftLoads, skf2004_group_constants
+from thermal_core.losses.batch import (
+    BearingPasses,
+    ShaftLoads,
+    skf2004_group_constants,
+    skf2004_pass_moments,
+)
 from thermal_core.losses.bearings import BEARING_MODELS, bearing_torque_skf2004
 from thermal_core.losses.churning import CHURNING_MODELS, WINDAGE_MODELS
 from thermal_core.losses.elements import (
@@ -83,8 +88,14 @@ from thermal_core.losses.elements import (
     gear_data,
     shaft_oil_weights,
 )
-from thermal_core.losses.evaluation import bearing_powers, gear_no_load_powers, mesh_powers
+from thermal_core.losses.evaluation import (
+    bearing_powers,
+    gear_no_load_powers,
+    mesh_pitch_states,
+    mesh_powers,
+)
 from thermal_core.losses.inputs import common_steps, immersion_array, per_component, steps_array
+from thermal_core.losses.lossless import LosslessPass
 from thermal_core.losses.mesh import MESH_FRICTION_MODELS, lubricant_factor_fernandes
 from thermal_core.losses.result import COMPONENT_KINDS, Component, LossResult
 from thermal_core.losses.seals import SEAL_MODELS
@@ -308,6 +319,7 @@ class LossModel:
         immersion_m: Any = None,
         T_bearing_K: Any = None,
         T_seal_K: Any = None,
+        lossless: LosslessPass | None = None,
     ) -> LossResult:
         """All component losses for a batch of steps.
 
@@ -327,12 +339,17 @@ class LossModel:
             on the same shaft (mean), or the mean oil temperature.
         T_seal_K : array_like or None, shape (), (steps,) or (steps, n_seals)
             Seal temperature [K] (used by the Linke model); None: as for bearings.
+        lossless : LosslessPass or None
+            The first (lossless) load pass of these input speeds and torques when already
+            evaluated (:meth:`lossless_pass`; the same numbers); None: evaluated here.
 
         Returns
         -------
         LossResult
         """
         steps, w_in, t_in = common_steps(input_speed_rad_s, input_torque_Nm, T_oil_K)
+        if lossless is not None and lossless.steps != steps:
+            raise InputError(f"lossless: {lossless.steps} steps, the inputs have {steps}")
         T_gear = per_component(T_oil_K, steps, len(self.gear_names), "T_oil_K")
         T_b = self._local_T(T_bearing_K, T_gear, steps, "bearing", "T_bearing_K")
         T_s = self._local_T(T_seal_K, T_gear, steps, "seal", "T_seal_K")
@@ -342,7 +359,7 @@ class LossModel:
         loss = np.zeros((steps, n_comp))
         load = np.zeros((steps, n_comp))
         self._no_load_losses(loss, w_in, T_gear, T_s, h)
-        self._load_dependent_losses(loss, load, w_in, t_in, T_gear, T_b, steps)
+        self._load_dependent_losses(loss, load, w_in, t_in, T_gear, T_b, steps, lossless)
 
         return LossResult(
             components=self.components,
@@ -372,11 +389,36 @@ class LossModel:
             w_s = w_in[:, None] * self._s_sf
             loss[:, self._cols["seal"]] = self._seal_model(self._s_d, w_s, T_s, self._nu40)
 
-    def _load_dependent_losses(self, loss, load, w_in, t_in, T_gear, T_b, steps) -> None:
+    def lossless_pass(self, input_speed_rad_s: Any, input_torque_Nm: Any) -> LosslessPass:
+        """The first load pass of a batch of steps, which needs no temperature: the lossless
+        mesh torques, the pitch-point states of the meshes, the bearing loads and the SKF
+        2004 load moments of the compiled bearing groups (:mod:`thermal_core.losses.lossless`);
+        :meth:`evaluate` takes it as ``lossless``."""
+        steps, w_in, t_in = common_steps(input_speed_rad_s, input_torque_Nm, 0.0)
+        T_near = stage_torques(self._stages, t_in * w_in, t_in, w_in, None)
+        pitch = mesh_pitch_states(self._stages, T_near, w_in)
+        Fr = Fa = moments = None
+        if self.bearing_names:
+            Fr, Fa = self._bearing_loads(T_near, steps)
+            if self.compiled:
+                moments = skf2004_pass_moments(self._bearing_groups, self._skf_constants, Fr,
+                                               Fa, w_in[:, None] * self._b_sf)
+        return LosslessPass(steps, tuple(T_near), tuple(tuple(p) for p in pitch), Fr, Fa,
+                            moments)
+
+    def _bearing_loads(self, T_near, steps) -> tuple[np.ndarray, np.ndarray]:
+        """(Fr, Fa) [N] of the mesh torques ``T_near``, each (steps, n_bearings)."""
+        if self._shaft_loads is not None:
+            return self._shaft_loads(T_near, steps)
+        return bearing_loads(self._shafts, self._points, T_near, steps, len(self.bearing_names))
+
+    def _load_dependent_losses(self, loss, load, w_in, t_in, T_gear, T_b, steps,
+                               lossless=None) -> None:
         """Fill the mesh and bearing columns of ``loss`` and ``load`` [W], pass by pass.
 
-        Pass 1 uses the lossless torques; each further pass the mesh torques corrected by the
-        losses of the previous pass (:func:`~thermal_core.losses.stages.stage_torques`).
+        Pass 1 uses the lossless torques (``lossless`` when given); each further pass the
+        mesh torques corrected by the losses of the previous pass
+        (:func:`~thermal_core.losses.stages.stage_torques`).
         """
         lub = self.lubricant
         eta_st = [lub.eta_Pa_s(T_gear[:, list(s.gear_cols)].mean(axis=1)) for s in self._stages]
@@ -388,20 +430,23 @@ class LossModel:
             passes = BearingPasses(self._bearing_groups, self._bearing_model,
                                    self._skf_constants, w_b, nu_b)
         for k_pass in range(self.load_passes):
-            prev = loss.copy() if k_pass else None  # pass 1: lossless torques
-            T_near = stage_torques(self._stages, P_in, t_in, w_in, prev)
-            P_mesh = mesh_powers(self._stages, T_near, w_in, eta_st, self._mu_model, self.X_L)
+            given = k_pass == 0 and lossless is not None
+            pitch = None
+            if given:
+                T_near, pitch, Fr, Fa = lossless.T_near, lossless.pitch, lossless.Fr, lossless.Fa
+            else:
+                prev = loss.copy() if k_pass else None  # pass 1: lossless torques
+                T_near = stage_torques(self._stages, P_in, t_in, w_in, prev)
+            P_mesh = mesh_powers(self._stages, T_near, w_in, eta_st, self._mu_model, self.X_L,
+                                 pitch)
             for s, P in zip(self._stages, P_mesh, strict=True):
                 loss[:, s.comp] = P
                 load[:, s.comp] = P
             if self.bearing_names:
-                if self._shaft_loads is not None:
-                    Fr, Fa = self._shaft_loads(T_near, steps)
-                else:
-                    n_b = len(self.bearing_names)
-                    Fr, Fa = bearing_loads(self._shafts, self._points, T_near, steps, n_b)
+                if not given:
+                    Fr, Fa = self._bearing_loads(T_near, steps)
                 if passes is not None:
-                    P_tot, P_load = passes.powers(Fr, Fa)
+                    P_tot, P_load = passes.powers(Fr, Fa, lossless.moments if given else None)
                 else:
                     P_tot, P_load = bearing_powers(
                         self._bearing_groups, self._bearing_model, Fr, Fa, w_b, nu_b

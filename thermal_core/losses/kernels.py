@@ -49,6 +49,7 @@ __all__ = [
     "SKF_KIND_TAPERED",
     "bearing_loads_kernel",
     "churning_coefficient_kernel",
+    "skf2004_group_moments",
     "skf2004_group_powers",
     "warm_loss_kernels",
 ]
@@ -68,9 +69,51 @@ _FIVE_THIRDS = 5.0 / 3.0
 _FOUR_THIRDS = 4.0 / 3.0
 
 
+@njit(cache=True, inline="always")
+def _skf_moments(kind, fr, fa, n_ij, cst, j, fa_zero):  # pragma: no cover - compiled
+    """(G_rr, G_sl) of one bearing and step of the SKF 2004 model (the forms and ``cst``
+    rows of :func:`skf2004_group_powers`) from |F_r|, |F_a| [N] and the speed [1/min]."""
+    if kind == 0:
+        fa_s = fa if fa > fa_zero else 1.0
+        fa_over_sin = fa / math.sin(cst[7, j] * (fa_s / cst[2, j]) ** 0.24)
+        G_rr = cst[0, j] * (fr + cst[1, j] * fa_over_sin) ** 0.54
+        if fa > fa_zero:
+            G_sl = cst[3, j] * (cst[4, j] * np.cbrt(
+                fr ** 5.0 + cst[5, j] * fa ** 3.0 * fa_over_sin))
+        else:
+            G_sl = cst[3, j] * (cst[6, j] * fr ** _FIVE_THIRDS)
+    elif kind == 1:
+        nn = n_ij * n_ij
+        G_rr = cst[0, j] * (fr + cst[1, j] * nn + cst[4, j] * fa) ** 0.54
+        G_sl = cst[3, j] * ((fr + cst[2, j] * nn) ** _FOUR_THIRDS
+                            + cst[5, j] * fa ** _FOUR_THIRDS)
+    elif kind == 2:
+        G_rr = cst[0, j] * fr ** 0.31
+        G_sl = cst[1, j] * fa + cst[2, j] * fr
+    else:
+        G_rr = cst[0, j] * (fr + cst[1, j] * fa) ** 0.31
+        G_sl = cst[2, j] * (fr + cst[3, j] * fa)
+    return G_rr, G_sl
+
+
+@njit(cache=True)
+def skf2004_group_moments(kind, Fr, Fa, cols, n, cst, fa_zero, G_rr,
+                          G_sl):  # pragma: no cover - compiled
+    """G_rr and G_sl of one bearing type of the SKF 2004 model into ``G_rr``, ``G_sl``
+    (steps, group bearings), from the loads ``Fr``, ``Fa`` (steps, n_bearings) of the
+    group's columns ``cols``: the forms and constants of :func:`skf2004_group_powers`
+    (SKF General Catalogue 6000 (2005), "The SKF model for calculating the frictional
+    moment")."""
+    for i in range(Fr.shape[0]):
+        for j in range(cols.shape[0]):
+            c = cols[j]
+            G_rr[i, j], G_sl[i, j] = _skf_moments(kind, abs(Fr[i, c]), abs(Fa[i, c]),
+                                                  n[i, j], cst, j, fa_zero)
+
+
 @njit(cache=True)
 def skf2004_group_powers(kind, Fr, Fa, cols, n, a, b, mu_sl, no_load_Nm, aw, cst, fa_zero,
-                         P_tot, P_load):  # pragma: no cover - compiled
+                         P_tot, P_load, given, G_rr, G_sl):  # pragma: no cover - compiled
     """Power losses of one bearing type of the SKF 2004 model [W] into the columns ``cols``.
 
     M_load = phi_ish phi_rs G_rr (nu n)^0.6 + G_sl mu_sl [N mm], P_load = 1e-3 M_load
@@ -95,35 +138,23 @@ def skf2004_group_powers(kind, Fr, Fa, cols, n, a, b, mu_sl, no_load_Nm, aw, cst
     The step-dependent factors come in per (step, group bearing): ``n`` [1/min] (four-point
     form), ``a`` = phi_ish phi_rs, ``b`` = (nu n)^0.6, ``mu_sl``, ``no_load_Nm`` (drag and
     seal [N m]) and ``aw`` = |omega| [rad/s].
+
+    ``given``: G_rr and G_sl are read from ``G_rr``, ``G_sl`` (steps, group bearings; of
+    :func:`skf2004_group_moments`, e.g. of the lossless first pass, whose loads depend on
+    the load only) instead of computed from ``Fr``, ``Fa``.
     """
-    steps = Fr.shape[0]
+    steps = P_tot.shape[0]
     g = cols.shape[0]
     for i in range(steps):
         for j in range(g):
             c = cols[j]
-            fr = abs(Fr[i, c])
-            fa = abs(Fa[i, c])
-            if kind == 0:
-                fa_s = fa if fa > fa_zero else 1.0
-                fa_over_sin = fa / math.sin(cst[7, j] * (fa_s / cst[2, j]) ** 0.24)
-                G_rr = cst[0, j] * (fr + cst[1, j] * fa_over_sin) ** 0.54
-                if fa > fa_zero:
-                    G_sl = cst[3, j] * (cst[4, j] * np.cbrt(
-                        fr ** 5.0 + cst[5, j] * fa ** 3.0 * fa_over_sin))
-                else:
-                    G_sl = cst[3, j] * (cst[6, j] * fr ** _FIVE_THIRDS)
-            elif kind == 1:
-                nn = n[i, j] * n[i, j]
-                G_rr = cst[0, j] * (fr + cst[1, j] * nn + cst[4, j] * fa) ** 0.54
-                G_sl = cst[3, j] * ((fr + cst[2, j] * nn) ** _FOUR_THIRDS
-                                    + cst[5, j] * fa ** _FOUR_THIRDS)
-            elif kind == 2:
-                G_rr = cst[0, j] * fr ** 0.31
-                G_sl = cst[1, j] * fa + cst[2, j] * fr
+            if given:
+                Grr = G_rr[i, j]
+                Gsl = G_sl[i, j]
             else:
-                G_rr = cst[0, j] * (fr + cst[1, j] * fa) ** 0.31
-                G_sl = cst[2, j] * (fr + cst[3, j] * fa)
-            load = 1e-3 * (a[i, j] * (G_rr * b[i, j]) + G_sl * mu_sl[i, j])
+                Grr, Gsl = _skf_moments(kind, abs(Fr[i, c]), abs(Fa[i, c]), n[i, j], cst, j,
+                                        fa_zero)
+            load = 1e-3 * (a[i, j] * (Grr * b[i, j]) + Gsl * mu_sl[i, j])
             P_load[i, c] = load * aw[i, j]
             P_tot[i, c] = (no_load_Nm[i, j] + load) * aw[i, j]
 
@@ -263,9 +294,12 @@ def warm_loss_kernels() -> tuple:
     z2 = np.zeros((2, 2))
     cols = np.arange(2, dtype=np.int64)
     for kind in range(4):
-        skf2004_group_powers(kind, z2 + 1.0, z2 + 1.0, cols, z2 + 1.0, z2 + 1.0, z2 + 1.0,
-                             z2 + 0.1, z2, z2 + 1.0, np.ones((8, 2)), 1e-3, z2.copy(),
-                             z2.copy())
+        for given in (False, True):
+            skf2004_group_powers(kind, z2 + 1.0, z2 + 1.0, cols, z2 + 1.0, z2 + 1.0, z2 + 1.0,
+                                 z2 + 0.1, z2, z2 + 1.0, np.ones((8, 2)), 1e-3, z2.copy(),
+                                 z2.copy(), given, z2 + 1.0, z2 + 1.0)
+        skf2004_group_moments(kind, z2 + 1.0, z2 + 1.0, cols, z2 + 1.0, np.ones((8, 2)), 1e-3,
+                              z2.copy(), z2.copy())
     one = np.ones(2)
     for T in (z2 + 1.0, np.asfortranarray(z2 + 1.0)):  # the layouts of numpy's mesh torques
         F = [np.empty_like(T) for _ in range(3)]
@@ -276,4 +310,5 @@ def warm_loss_kernels() -> tuple:
     c1 = np.ones(2)
     churning_coefficient_kernel(z2 + 1.0, z2 + 1e-3, z2 + 1e-5, c1, c1, c1, c1, c1, c1, c1,
                                 9.81, 1e-6, 4000.0, 750.0, 0.002, z2.copy())
-    return skf2004_group_powers, bearing_loads_kernel, churning_coefficient_kernel
+    return (skf2004_group_powers, bearing_loads_kernel, churning_coefficient_kernel,
+            skf2004_group_moments)

@@ -17,9 +17,15 @@ import numpy as np
 import pytest
 
 from thermal_core.config import ModelsConfig
+from thermal_core.errors import InputError
 from thermal_core.gearbox import build_gearbox, load_gearbox
 from thermal_core.load_case import LoadSteps
-from thermal_core.losses.batch import BearingPasses, ShaftLoads, skf2004_group_constants
+from thermal_core.losses.batch import (
+    BearingPasses,
+    ShaftLoads,
+    skf2004_group_constants,
+    skf2004_pass_moments,
+)
 from thermal_core.losses.bearings import BEARING_TYPES, bearing_torque_skf2004
 from thermal_core.losses.churning import (
     _churning_coefficient_numpy,
@@ -31,6 +37,7 @@ from thermal_core.losses.gearbox_losses import LossModel
 from thermal_core.losses.kernels import (
     bearing_loads_kernel,
     churning_coefficient_kernel,
+    skf2004_group_moments,
     skf2004_group_powers,
     warm_loss_kernels,
 )
@@ -107,6 +114,10 @@ def test_skf2004_passes_match_reference(btype, options):
         ref = bearing_powers(groups, bearing_torque_skf2004, Fr, Fa, w, nu)
         for f, r in zip(fast, ref, strict=True):
             assert_same(f, r)
+        # the load moments evaluated beforehand (the lossless pass) give the same powers
+        moments = skf2004_pass_moments(groups, consts, Fr, Fa, w)
+        for f, g in zip(fast, passes.powers(Fr, Fa, moments), strict=True):
+            np.testing.assert_array_equal(g, f)
 
 
 def test_skf2004_group_constants_refers_unsupported_options_to_the_reference():
@@ -225,7 +236,8 @@ def test_node_powers_stacked_equals_one_by_one(steps):
 
 def test_warm_loss_kernels_cover_the_evaluation():
     kernels = warm_loss_kernels()
-    assert kernels == (skf2004_group_powers, bearing_loads_kernel, churning_coefficient_kernel)
+    assert kernels == (skf2004_group_powers, bearing_loads_kernel, churning_coefficient_kernel,
+                       skf2004_group_moments)
     before = [len(k.signatures) for k in kernels]
     lm = _model().loss_model
     rng = np.random.default_rng(5)
@@ -285,3 +297,54 @@ def test_churning_coefficient_other_shapes_take_numpy():
                    (w[0, 0], R_p[0], b[0], m[0], h[0, 0], V0, nu[0, 0])):  # scalars
         fast = churning_moment_coefficient_changenet_2011(*shaped)
         np.testing.assert_array_equal(fast, _churning_coefficient_numpy(*shaped, 9.80665))
+
+
+@pytest.mark.parametrize(("bearing", "options", "compiled"),
+                         [(None, None, True), (None, {"V_M": 1.2e-3}, True),
+                          ("palmgren", None, True), (None, None, False)])
+def test_lossless_pass_gives_the_same_losses(bearing, options, compiled):
+    lm = LossModel(_id3(bearing), immersion_m=IMMERSION_M, bearing_options=options,
+                   compiled=compiled)
+    rng = np.random.default_rng(21)
+    for steps in (1, 2, 20, 333):
+        w, t, T = _inputs(rng, steps)
+        lp = lm.lossless_pass(w, t)
+        assert lp.steps == steps
+        ref = lm.evaluate(w, t, T)
+        for res in (lm.evaluate(w, t, T, lossless=lp),
+                    lm.evaluate(np.tile(w, 2), np.tile(t, 2), np.vstack([T, T + 1.0]),
+                                lossless=lp.tile(2)).take_rows(slice(0, steps))):
+            np.testing.assert_array_equal(res.loss_W, ref.loss_W)
+            np.testing.assert_array_equal(res.load_dependent_W, ref.load_dependent_W)
+    with pytest.raises(InputError, match="lossless: 2 steps, the inputs have 3"):
+        lm.evaluate(np.ones(3), np.ones(3), 330.0, lossless=lm.lossless_pass([1.0, 2.0], 1.0))
+
+
+def test_load_windows_cut_the_lossless_pass():
+    from thermal_core.coupling import slice_load
+
+    m = _model()
+    rng = np.random.default_rng(8)
+    steps = 60
+    w, t, _ = _inputs(rng, steps)
+    ld = load_state(m, LoadSteps("x", np.arange(steps + 1.0), w, t))
+    assert ld.lossless is not None and ld.lossless.steps == steps
+    T = rng.uniform(20.0, 120.0, (steps, m.network.n))
+    for a, b in ((0, 20), (20, 59), (59, 60), (7, 8)):
+        win = slice_load(ld, a, b)
+        if b - a == 1:
+            assert win.lossless is None  # one row: evaluated by the loss model
+        else:
+            lp = win.lossless
+            assert lp.steps == b - a
+            np.testing.assert_array_equal(lp.Fr, ld.lossless.Fr[a:b])
+            for x, y in zip(lp.T_near, ld.lossless.T_near, strict=True):
+                np.testing.assert_array_equal(x, y[a:b])
+            for x, y in zip(lp.moments, ld.lossless.moments, strict=True):
+                np.testing.assert_array_equal(x[1], y[1][a:b])
+        bare = dataclasses.replace(win, lossless=None)
+        for (r1, P1), (r2, P2) in zip(node_powers_stacked(m, win, [T[a:b], T[a:b] + 1.0]),
+                                      node_powers_stacked(m, bare, [T[a:b], T[a:b] + 1.0]),
+                                      strict=True):
+            np.testing.assert_array_equal(P1, P2)
+            np.testing.assert_array_equal(r1.loss_W, r2.loss_W)
