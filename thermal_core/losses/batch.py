@@ -48,9 +48,11 @@ from thermal_core.losses.kernels import (
     bearing_loads_kernel,
     skf2004_group_moments,
     skf2004_group_powers,
+    skf2004_speed_factors,
 )
 
-__all__ = ["BearingPasses", "ShaftLoads", "skf2004_group_constants", "skf2004_pass_moments"]
+__all__ = ["BearingPasses", "ShaftLoads", "skf2004_group_constants", "skf2004_pass_moments",
+           "skf2004_speed_terms"]
 
 #: Keyword options of bearing_torque_skf2004 and their defaults.
 _SKF_OPTIONS = {"V_M": 0.0, "K_rs": 3e-8, "mu_bl": 0.15, "mu_EHL": None, "Y": None,
@@ -103,8 +105,13 @@ def skf2004_group_constants(btype, d, D, B, series, C0, kw) -> dict | None:
                 np.broadcast_to(np.asarray(opts[k]), (g,))  # one value per bearing at most
     except (ConfigError, ValueError):
         return None
+    per_bearing = (  # the per-bearing factors of skf2004_speed_factors, as numpy forms them
+        -opts["K_rs"], d_mm + D_mm, np.sqrt(skf._K_Z[btype] / (2.0 * (D_mm - d_mm))), d_m,
+        opts["mu_bl"],
+        skf._MU_EHL_DEFAULT[btype] if opts["mu_EHL"] is None else np.asarray(opts["mu_EHL"]))
+    speed = tuple(_full(x, (g,)) for x in per_bearing)
     return dict(kind=_SKF_KINDS[btype], type=btype, d_mm=d_mm, D_mm=D_mm, d_m=d_m, B=B,
-                cst=cst, opts=opts)
+                cst=cst, opts=opts, speed=speed)
 
 
 def _full(x, shape) -> np.ndarray:
@@ -129,34 +136,29 @@ class BearingPasses:
         :func:`skf2004_group_constants` of every group; None: every group by the reference.
     w_b, nu_b : ndarray, shape (steps, n_bearings)
         Bearing speeds [rad/s] and oil viscosities [m2/s].
+    speed : tuple or None
+        :func:`skf2004_speed_terms` of ``w_b`` when already evaluated (they depend on the
+        speeds only); None: evaluated here.
     """
 
-    def __init__(self, groups, bearing_model, compiled, w_b, nu_b):
+    def __init__(self, groups, bearing_model, compiled, w_b, nu_b, speed=None):
         self.groups, self.bearing_model = groups, bearing_model
         self.w_b, self.nu_b = w_b, nu_b
         self._fast = []
         self._ref = []
+        if speed is None and compiled is not None:
+            speed = skf2004_speed_terms(groups, compiled, w_b)
+        nu_c = np.ascontiguousarray(nu_b, dtype=float) if compiled is not None else None
         for k, grp in enumerate(groups):
             c = None if compiled is None else compiled[k]
             if c is None:
                 self._ref.append(grp)
             else:
-                self._fast.append((k, grp[1], c["kind"], c["cst"], *self._factors(grp, c)))
-
-    def _factors(self, grp, c):
-        """The step-dependent factors of one group that no load pass changes (the
-        expressions of bearing_torque_skf2004), each (steps, group bearings)."""
-        idx, o = grp[1], c["opts"]
-        omega = self.w_b[:, idx]
-        n = np.abs(np.asarray(omega, dtype=float)) * _RPM_PER_RAD_S
-        nu_mm = 1e6 * np.asarray(self.nu_b[:, idx], dtype=float)
-        bt, d_mm, D_mm, d_m = c["type"], c["d_mm"], c["D_mm"], c["d_m"]
-        a, b, mu_sl = skf._speed_factors_skf(bt, d_mm, D_mm, d_m, n, nu_mm, o["K_rs"],
-                                             o["mu_bl"], o["mu_EHL"])
-        no_load = skf._drag_moment_skf(bt, d_mm, D_mm, d_m, n, c["B"], o["V_M"], o["n_rows"])
-        if o["d_seal"] is not None:
-            no_load = no_load + skf._seal_moment_skf(bt, D_mm, n, o["d_seal"])
-        return tuple(_full(x, n.shape) for x in (n, a, b, mu_sl, 1e-3 * no_load, np.abs(omega)))
+                n, c_ish, no_load_Nm, aw = speed[k]
+                a, b, mu_sl = np.empty(n.shape), np.empty(n.shape), np.empty(n.shape)
+                skf2004_speed_factors(nu_c, grp[1], n, c_ish, *c["speed"], a, b, mu_sl)
+                self._fast.append((k, grp[1], c["kind"], c["cst"], n, a, b, mu_sl, no_load_Nm,
+                                   aw))
 
     def powers(self, Fr: np.ndarray, Fa: np.ndarray,
                moments: tuple | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -177,6 +179,29 @@ class BearingPasses:
                 skf2004_group_powers(kind, Fr_c, Fa_c, idx, n, a, b, mu_sl, no_load_Nm, aw,
                                      cst, skf._FA_ZERO_N, P_tot, P_load, given, G_rr, G_sl)
         return P_tot, P_load
+
+
+def skf2004_speed_terms(groups, compiled, w_b: np.ndarray) -> tuple:
+    """The terms of the SKF 2004 bearing friction of every group that depend on the bearing
+    speeds ``w_b`` [rad/s] (steps, n_bearings) only, as bearing_torque_skf2004 forms them:
+    (n [1/min], 1.84e-9 (n d_m)^1.28 of phi_ish, the drag and seal moments [N m], |omega|
+    [rad/s]), each (steps, group bearings); None for a group the reference evaluates."""
+    out = []
+    for k, grp in enumerate(groups):
+        c = None if compiled is None else compiled[k]
+        if c is None:
+            out.append(None)
+            continue
+        idx, o = grp[1], c["opts"]
+        omega = w_b[:, idx]
+        n = np.abs(np.asarray(omega, dtype=float)) * _RPM_PER_RAD_S
+        bt, d_mm, D_mm, d_m = c["type"], c["d_mm"], c["D_mm"], c["d_m"]
+        no_load = skf._drag_moment_skf(bt, d_mm, D_mm, d_m, n, c["B"], o["V_M"], o["n_rows"])
+        if o["d_seal"] is not None:
+            no_load = no_load + skf._seal_moment_skf(bt, D_mm, n, o["d_seal"])
+        c_ish = 1.84e-9 * (n * d_m) ** 1.28
+        out.append(tuple(_full(x, n.shape) for x in (n, c_ish, 1e-3 * no_load, np.abs(omega))))
+    return tuple(out)
 
 
 #: Placeholder of the kernel's G_rr, G_sl when they are computed in the kernel.

@@ -79,6 +79,7 @@ from thermal_core.losses.batch import (
     ShaftLoads,
     skf2004_group_constants,
     skf2004_pass_moments,
+    skf2004_speed_terms,
 )
 from thermal_core.losses.bearings import BEARING_MODELS, bearing_torque_skf2004
 from thermal_core.losses.churning import CHURNING_MODELS, WINDAGE_MODELS
@@ -397,14 +398,16 @@ class LossModel:
         steps, w_in, t_in = common_steps(input_speed_rad_s, input_torque_Nm, 0.0)
         T_near = stage_torques(self._stages, t_in * w_in, t_in, w_in, None)
         pitch = mesh_pitch_states(self._stages, T_near, w_in)
-        Fr = Fa = moments = None
+        Fr = Fa = moments = speed = None
         if self.bearing_names:
             Fr, Fa = self._bearing_loads(T_near, steps)
             if self.compiled:
+                w_b = w_in[:, None] * self._b_sf
                 moments = skf2004_pass_moments(self._bearing_groups, self._skf_constants, Fr,
-                                               Fa, w_in[:, None] * self._b_sf)
+                                               Fa, w_b)
+                speed = skf2004_speed_terms(self._bearing_groups, self._skf_constants, w_b)
         return LosslessPass(steps, tuple(T_near), tuple(tuple(p) for p in pitch), Fr, Fa,
-                            moments)
+                            moments, speed)
 
     def _bearing_loads(self, T_near, steps) -> tuple[np.ndarray, np.ndarray]:
         """(Fr, Fa) [N] of the mesh torques ``T_near``, each (steps, n_bearings)."""
@@ -428,7 +431,8 @@ class LossModel:
         passes = None
         if self.compiled and self.bearing_names:  # what no pass changes, once
             passes = BearingPasses(self._bearing_groups, self._bearing_model,
-                                   self._skf_constants, w_b, nu_b)
+                                   self._skf_constants, w_b, nu_b,
+                                   None if lossless is None else lossless.speed)
         for k_pass in range(self.load_passes):
             given = k_pass == 0 and lossless is not None
             pitch = None

@@ -51,6 +51,7 @@ __all__ = [
     "churning_coefficient_kernel",
     "skf2004_group_moments",
     "skf2004_group_powers",
+    "skf2004_speed_factors",
     "warm_loss_kernels",
 ]
 
@@ -157,6 +158,34 @@ def skf2004_group_powers(kind, Fr, Fa, cols, n, a, b, mu_sl, no_load_Nm, aw, cst
             load = 1e-3 * (a[i, j] * (Grr * b[i, j]) + Gsl * mu_sl[i, j])
             P_load[i, c] = load * aw[i, j]
             P_tot[i, c] = (no_load_Nm[i, j] + load) * aw[i, j]
+
+
+@njit(cache=True, error_model="numpy")
+def skf2004_speed_factors(nu, cols, n, c_ish, neg_K_rs, dD, sq, d_m, mu_bl, mu_e, a, b,
+                          mu_sl):  # pragma: no cover - compiled
+    """The SKF 2004 factors that depend on speed and viscosity only, into ``a`` = phi_ish
+    phi_rs, ``b`` = (nu n)^0.6 and ``mu_sl`` (steps, group bearings):
+
+    phi_ish = 1 / (1 + 1.84e-9 (n d_m)^1.28 nu^0.64), phi_rs = exp(-K_rs nu n (d + D)
+    sqrt(K_z / (2 (D - d)))), mu_sl = phi_bl mu_bl + (1 - phi_bl) mu_EHL, phi_bl =
+    exp(-2.6e-8 (n nu)^1.4 d_m) (SKF General Catalogue 6000 (2005), "The SKF model for
+    calculating the frictional moment"; inputs in mm, 1/min, mm2/s), with the operations of
+    :func:`thermal_core.losses.bearings.skf2004._speed_factors_skf` in its order. ``nu``
+    [m2/s] (steps, n_bearings) of the group's columns ``cols``; ``n`` [1/min] and ``c_ish``
+    = 1.84e-9 (n d_m)^1.28 per (step, group bearing), which depend on the speed only;
+    per bearing ``neg_K_rs`` = -K_rs, ``dD`` = d + D, ``sq`` = sqrt(K_z / (2 (D - d))),
+    ``d_m``, ``mu_bl``, ``mu_e`` = mu_EHL.
+    """
+    for i in range(n.shape[0]):
+        for j in range(cols.shape[0]):
+            nu_mm = 1e6 * nu[i, cols[j]]
+            nun = nu_mm * n[i, j]
+            phi_ish = 1.0 / (1.0 + c_ish[i, j] * nu_mm ** 0.64)
+            phi_rs = math.exp(neg_K_rs[j] * nun * dD[j] * sq[j])
+            phi_bl = math.exp(-2.6e-8 * nun ** 1.4 * d_m[j])
+            a[i, j] = phi_ish * phi_rs
+            b[i, j] = nun ** 0.6
+            mu_sl[i, j] = phi_bl * mu_bl[j] + (1.0 - phi_bl) * mu_e[j]
 
 
 @njit(cache=True)
@@ -310,5 +339,7 @@ def warm_loss_kernels() -> tuple:
     c1 = np.ones(2)
     churning_coefficient_kernel(z2 + 1.0, z2 + 1e-3, z2 + 1e-5, c1, c1, c1, c1, c1, c1, c1,
                                 9.81, 1e-6, 4000.0, 750.0, 0.002, z2.copy())
+    skf2004_speed_factors(z2 + 1e-5, cols, z2 + 1.0, z2 + 1.0, c1, c1, c1, c1, c1, c1,
+                          z2.copy(), z2.copy(), z2.copy())
     return (skf2004_group_powers, bearing_loads_kernel, churning_coefficient_kernel,
-            skf2004_group_moments)
+            skf2004_group_moments, skf2004_speed_factors)

@@ -8,7 +8,10 @@ Schlenk pitch-point states of the meshes
 sum velocity, reduced radius), the bearing loads of the shaft statics
 (:func:`~thermal_core.losses.shaft_statics.bearing_loads`) and with them the SKF 2004 load
 moments G_rr, G_sl of the bearings (:func:`thermal_core.losses.batch.skf2004_pass_moments`)
-follow from the input speed and torque alone, not from any temperature.
+follow from the input speed and torque alone, not from any temperature; so do the terms of
+the SKF 2004 friction that depend on the bearing speeds only
+(:func:`thermal_core.losses.batch.skf2004_speed_terms`: speed, the speed part of phi_ish,
+drag and seal moments), which every pass uses.
 :meth:`LossModel.lossless_pass` evaluates them once for the steps of a load
 (:func:`thermal_core.state.load_state` keeps them in the
 :class:`~thermal_core.state.LoadState`, and a window of the ``step`` coupling cuts them,
@@ -37,13 +40,15 @@ class LosslessPass:
     Fa: np.ndarray | None    # (steps, n_bearings) axial bearing loads [N]
     moments: tuple | None = None  # per bearing group: (G_rr, G_sl), each (steps, group
     #                               bearings), or None (evaluated by the reference)
+    speed: tuple | None = None    # per bearing group: the terms of the SKF 2004 friction
+    #                               that depend on the speeds only (skf2004_speed_terms)
 
     def tile(self, k: int) -> LosslessPass:
         """The pass of the steps repeated ``k`` times (the rows of a stacked evaluation)."""
         n = self.steps
         return LosslessPass(n * k, _tile(self.T_near, n, k), _tile(self.pitch, n, k),
                             _tile(self.Fr, n, k), _tile(self.Fa, n, k),
-                            _tile(self.moments, n, k))
+                            _tile(self.moments, n, k), _tile(self.speed, n, k))
 
 
 def _tile(x, n: int, k: int):

@@ -25,8 +25,10 @@ from thermal_core.losses.batch import (
     ShaftLoads,
     skf2004_group_constants,
     skf2004_pass_moments,
+    skf2004_speed_terms,
 )
 from thermal_core.losses.bearings import BEARING_TYPES, bearing_torque_skf2004
+from thermal_core.losses.bearings import skf2004 as skf
 from thermal_core.losses.churning import (
     _churning_coefficient_numpy,
     churning_moment_coefficient_changenet_2011,
@@ -39,6 +41,7 @@ from thermal_core.losses.kernels import (
     churning_coefficient_kernel,
     skf2004_group_moments,
     skf2004_group_powers,
+    skf2004_speed_factors,
     warm_loss_kernels,
 )
 from thermal_core.losses.shaft_statics import bearing_loads
@@ -114,10 +117,23 @@ def test_skf2004_passes_match_reference(btype, options):
         ref = bearing_powers(groups, bearing_torque_skf2004, Fr, Fa, w, nu)
         for f, r in zip(fast, ref, strict=True):
             assert_same(f, r)
-        # the load moments evaluated beforehand (the lossless pass) give the same powers
+        # the load moments evaluated beforehand (the lossless pass) give the same powers,
+        # and so do the speed terms evaluated beforehand
         moments = skf2004_pass_moments(groups, consts, Fr, Fa, w)
         for f, g in zip(fast, passes.powers(Fr, Fa, moments), strict=True):
             np.testing.assert_array_equal(g, f)
+        given = BearingPasses(groups, bearing_torque_skf2004, consts, w, nu,
+                              skf2004_speed_terms(groups, consts, w))
+        for f, g in zip(fast, given.powers(Fr, Fa), strict=True):
+            np.testing.assert_array_equal(g, f)
+    # the factors of the kernel and of the numpy reference
+    (c,) = consts
+    n = np.abs(w) * (60.0 / (2.0 * np.pi))  # rad/s to 1/min, as the reference
+    ref = skf._speed_factors_skf(c["type"], c["d_mm"], c["D_mm"], c["d_m"], n, 1e6 * nu,
+                                 c["opts"]["K_rs"], c["opts"]["mu_bl"], c["opts"]["mu_EHL"])
+    fast = passes._fast[0][5:8]
+    for f, r in zip(fast, ref, strict=True):
+        assert_same(f, np.broadcast_to(r, f.shape))
 
 
 def test_skf2004_group_constants_refers_unsupported_options_to_the_reference():
@@ -237,7 +253,7 @@ def test_node_powers_stacked_equals_one_by_one(steps):
 def test_warm_loss_kernels_cover_the_evaluation():
     kernels = warm_loss_kernels()
     assert kernels == (skf2004_group_powers, bearing_loads_kernel, churning_coefficient_kernel,
-                       skf2004_group_moments)
+                       skf2004_group_moments, skf2004_speed_factors)
     before = [len(k.signatures) for k in kernels]
     lm = _model().loss_model
     rng = np.random.default_rng(5)
