@@ -24,7 +24,6 @@ from thermal_core.lubricant.correlations import (
     _kelvin,
     walther_fit,
 )
-from thermal_core.lubricant.kernels import walther_nu_m2_s
 
 __all__ = ["Lubricant"]
 
@@ -169,18 +168,10 @@ class Lubricant:
         -----
         Validity: interpolation between 40 and 100 deg C; the extrapolation to -30...150 deg C
         is the usual practice of ASTM D341.
-
-        Arrays go through the compiled kernel
-        :func:`~thermal_core.lubricant.kernels.walther_nu_m2_s` (the same operations, the
-        same numbers), scalars through the numpy expression.
         """
         A, B = self._walther
         T = _kelvin(T_K)
-        if T.ndim == 0:
-            return (10.0 ** (10.0 ** (A - B * np.log10(T))) - self.walther_c) * 1e-6
-        out = np.empty(T.shape)
-        walther_nu_m2_s(T.ravel(), float(A), float(B), float(self.walther_c), out.reshape(-1))
-        return out
+        return (10.0 ** (10.0 ** (A - B * np.log10(T))) - self.walther_c) * 1e-6
 
     def rho(self, T_K: Any) -> Any:
         """Density, linear in temperature: rho = rho15 [1 + alpha_T (theta - 15)] [kg/m3].

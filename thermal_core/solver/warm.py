@@ -11,8 +11,7 @@ compilation after an install or an edit of ``kernels.py`` about 8 s, so
 calls it (``python -m thermal_core.solver.warm``) so that the cache exists before the first
 run, and every worker of the optimiser's process pool calls it at start
 (:mod:`optimizer.backends`), so that no design pays for it. It also loads the kernels of the
-loss model's load passes (:func:`thermal_core.losses.kernels.warm_loss_kernels`) and the
-lubricant's viscosity (:func:`thermal_core.lubricant.kernels.warm_lubricant_kernels`).
+loss model's load passes (:func:`thermal_core.losses.kernels.warm_loss_kernels`).
 
 The problem has the argument types of every simulation (float64 C-contiguous rows, int64
 index arrays), so the kernel is not compiled again for a real network. The conductance
@@ -36,7 +35,6 @@ def warm_kernels() -> dict:
     in this call; 0 with ``cache_hits`` > 0 means it was loaded from the cache.
     """
     from thermal_core.losses.kernels import warm_loss_kernels
-    from thermal_core.lubricant.kernels import warm_lubricant_kernels
     from thermal_core.network.compiled import warm_conductance_kernels
     from thermal_core.solver.kernels import _transient_kernel
     from thermal_core.solver.methods import METHODS
@@ -52,7 +50,6 @@ def warm_kernels() -> dict:
     for method in METHODS:
         solve_transient(pb, method=method)
     loss_kernels = warm_loss_kernels()  # the loss model's load passes
-    loss_kernels += warm_lubricant_kernels()  # the Walther viscosity
     network = warm_conductance_kernels()  # conductances, mist and capacity flows
     stats = [k.stats for k in (_transient_kernel, *loss_kernels)]
     return {"seconds": time.perf_counter() - t0,
