@@ -4,13 +4,16 @@
 mesh and bearing losses over the same steps; only the mesh torques change from pass to pass.
 :class:`BearingPasses` evaluates, once per evaluation, everything of the bearing friction
 that depends on the speeds and the oil viscosities alone (the SKF 2004 factors phi_ish
-phi_rs, (nu n)^0.6 and mu_sl, the drag and seal moments, |omega|) and, per pass, the
-load-dependent rest with the compiled kernel
-:func:`thermal_core.losses.kernels.skf2004_group_powers` (the load moments G_rr, G_sl of the
-lossless first pass, which depend on the load only, can come in evaluated once per load:
-:func:`skf2004_pass_moments`); :class:`ShaftLoads` gives the
-bearing loads of a pass with :func:`thermal_core.losses.kernels.bearing_loads_kernel`. The
-constants of both (per bearing and per force point) are built once per model.
+phi_rs, (nu n)^0.6 and mu_sl with the compiled kernel
+:func:`thermal_core.losses.kernels.skf2004_speed_factors`, from the terms that depend on the
+speeds only: :func:`skf2004_speed_terms`, n, the speed part of phi_ish, the drag and seal
+moments, |omega|) and, per pass, the load-dependent rest with the compiled kernel
+:func:`thermal_core.losses.kernels.skf2004_group_powers`. The speed terms and the load
+moments G_rr, G_sl of the lossless first pass (:func:`skf2004_pass_moments`) depend on the
+load only and can come in evaluated once per load (:mod:`thermal_core.losses.lossless`).
+:class:`ShaftLoads` gives the bearing loads of a pass with
+:func:`thermal_core.losses.kernels.bearing_loads_kernel`. The constants of both (per bearing
+and per force point) are built once per model.
 
 The numbers are those of the numpy reference
 (:func:`thermal_core.losses.evaluation.bearing_powers` with

@@ -17,8 +17,12 @@ bearing loads of a shaft with more than one force point stay with numpy: their m
 are matrix-vector products (BLAS, whose rounding depends on its kernels and the memory
 layout), see :class:`thermal_core.losses.batch.ShaftLoads`.
 
-The churning moment coefficient of Changenet et al. (2011) of the per-gear arrays of the
-loss model (:func:`churning_coefficient_kernel`) restates
+:func:`skf2004_group_moments` gives the G_rr, G_sl of the SKF forms alone (for the lossless
+first pass, whose loads depend on the load only; :func:`skf2004_group_powers` takes them
+given), :func:`skf2004_speed_factors` the SKF factors that depend on speed and viscosity
+(:func:`thermal_core.losses.bearings.skf2004._speed_factors_skf`). The churning moment
+coefficient of Changenet et al. (2011) of the per-gear arrays of the loss model
+(:func:`churning_coefficient_kernel`) restates
 :func:`thermal_core.losses.churning.churning_moment_coefficient_changenet_2011` in the same
 way (its per-gear factors computed by numpy as there).
 
