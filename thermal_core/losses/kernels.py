@@ -75,12 +75,26 @@ _FOUR_THIRDS = 4.0 / 3.0
 
 
 @njit(cache=True, inline="always")
-def _skf_moments(kind, fr, fa, n_ij, cst, j, fa_zero):  # pragma: no cover - compiled
-    """(G_rr, G_sl) of one bearing and step of the SKF 2004 model (the forms and ``cst``
-    rows of :func:`skf2004_group_powers`) from |F_r|, |F_a| [N] and the speed [1/min]."""
+def _skf_sin_unloaded(kind, cst):  # pragma: no cover - compiled
+    """Per bearing of the deep-groove form: sin alpha_F at F_a = 1 N, the value its
+    G_rr uses wherever F_a is at most ``fa_zero`` (computed as there)."""
+    out = np.empty(cst.shape[1])
     if kind == 0:
-        fa_s = fa if fa > fa_zero else 1.0
-        fa_over_sin = fa / math.sin(cst[7, j] * (fa_s / cst[2, j]) ** 0.24)
+        for j in range(cst.shape[1]):
+            out[j] = math.sin(cst[7, j] * (1.0 / cst[2, j]) ** 0.24)
+    return out
+
+
+@njit(cache=True, inline="always")
+def _skf_moments(kind, fr, fa, n_ij, cst, j, fa_zero, sin_1):  # pragma: no cover - compiled
+    """(G_rr, G_sl) of one bearing and step of the SKF 2004 model (the forms and ``cst``
+    rows of :func:`skf2004_group_powers`) from |F_r|, |F_a| [N] and the speed [1/min];
+    ``sin_1`` of :func:`_skf_sin_unloaded`."""
+    if kind == 0:
+        if fa > fa_zero:
+            fa_over_sin = fa / math.sin(cst[7, j] * (fa / cst[2, j]) ** 0.24)
+        else:  # alpha_F at F_a = 1 N, the same for every step
+            fa_over_sin = fa / sin_1[j]
         G_rr = cst[0, j] * (fr + cst[1, j] * fa_over_sin) ** 0.54
         if fa > fa_zero:
             G_sl = cst[3, j] * (cst[4, j] * np.cbrt(
@@ -109,11 +123,12 @@ def skf2004_group_moments(kind, Fr, Fa, cols, n, cst, fa_zero, G_rr,
     group's columns ``cols``: the forms and constants of :func:`skf2004_group_powers`
     (SKF General Catalogue 6000 (2005), "The SKF model for calculating the frictional
     moment")."""
+    sin_1 = _skf_sin_unloaded(kind, cst)
     for i in range(Fr.shape[0]):
         for j in range(cols.shape[0]):
             c = cols[j]
             G_rr[i, j], G_sl[i, j] = _skf_moments(kind, abs(Fr[i, c]), abs(Fa[i, c]),
-                                                  n[i, j], cst, j, fa_zero)
+                                                  n[i, j], cst, j, fa_zero, sin_1)
 
 
 @njit(cache=True)
@@ -150,6 +165,7 @@ def skf2004_group_powers(kind, Fr, Fa, cols, n, a, b, mu_sl, no_load_Nm, aw, cst
     """
     steps = P_tot.shape[0]
     g = cols.shape[0]
+    sin_1 = _skf_sin_unloaded(kind, cst)
     for i in range(steps):
         for j in range(g):
             c = cols[j]
@@ -158,7 +174,7 @@ def skf2004_group_powers(kind, Fr, Fa, cols, n, a, b, mu_sl, no_load_Nm, aw, cst
                 Gsl = G_sl[i, j]
             else:
                 Grr, Gsl = _skf_moments(kind, abs(Fr[i, c]), abs(Fa[i, c]), n[i, j], cst, j,
-                                        fa_zero)
+                                        fa_zero, sin_1)
             load = 1e-3 * (a[i, j] * (Grr * b[i, j]) + Gsl * mu_sl[i, j])
             P_load[i, c] = load * aw[i, j]
             P_tot[i, c] = (no_load_Nm[i, j] + load) * aw[i, j]
