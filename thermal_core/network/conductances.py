@@ -555,8 +555,8 @@ class _Plan:
     static_row: np.ndarray    # (m,) conductance of the state-independent links, 0 elsewhere
     oil: tuple | None         # per-link arguments of ``oil_side_conductances``
     faces: tuple | None       # per-link arguments of ``air_face_conductances``
-    cylinders: tuple          # (kernel arguments, fins): ``rotating_cylinder_air_h`` of all
-    #                           cylinder links; per fin kind (columns of h, links, pick:
+    cylinders: tuple          # (kernel arguments, fins): ``rotating_cylinder_air_h`` of the
+    #                           distinct cylinder links; per fin kind (columns of h, links, pick:
     #                           None adiabatic tip, else a boolean mask per half of the
     #                           pi network, fin arguments)
     rings: tuple | None       # per-link arguments of ``ring_conductances``
@@ -615,11 +615,20 @@ def _make_plan(lt: LinkTable) -> _Plan:
         pick = np.concatenate([np.full(i.size, p) for i, p, _ in cylinders])
         args = (_int(lt.shaft[idx]), _flt(lt.speed_factor[idx]), _flt(2 * lt.radius[idx]),
                 _int(lt.surface_node[idx]), _flt(np.concatenate([e for _, _, e in cylinders])))
+        # links with the same shaft, speed factor, diameter, node and emissivity (the two
+        # halves of a drive coupling) have the same h: one column of h each
+        _, first, same = np.unique(np.column_stack(args), axis=0, return_index=True,
+                                   return_inverse=True)
+        order = np.argsort(first)
+        col_of = np.empty(order.size, dtype=np.int64)
+        col_of[order] = np.arange(order.size)
+        col_of = col_of[np.ravel(same)]          # link -> column of h
+        args = tuple(a[np.sort(first)] for a in args)
         fins = []
         for prescribed in (False, True):  # adiabatic tip; prescribed tip, both halves
             tip = (pick >= 0) if prescribed else (pick < 0)
             if tip.any():
-                cols, links = np.flatnonzero(tip), idx[tip]
+                cols, links = col_of[tip], idx[tip]
                 fin = (lt.perimeter[links], lt.k_a[links], np.pi * lt.radius[links] ** 2,
                        lt.fin_length[links])
                 halves = tuple(pick[tip] == p for p in (0, 1)) if prescribed else None

@@ -352,3 +352,20 @@ def test_capacity_flows_match_the_volume_rate_functions(name):
     _close(capacity_flows(model.network, ld.oil.alpha, props, cs.T_oil_K, ld.omega,
                           mist=cs.mist), want)
     _close(capacity_flows(model.network, ld.oil.alpha, props, cs.T_oil_K, ld.omega), want)
+
+
+def test_the_halves_of_a_drive_coupling_share_one_column_of_h():
+    """Cylinder links with the same shaft, speed factor, diameter, node and emissivity (the
+    base-tip and base-ambient halves of the coupling) are evaluated once; the conductances
+    still equal the numpy kernels (test_evaluate_conductances_equals_the_numpy_kernels)."""
+    lt = GearboxModel(load_gearbox("vw_id3")).network.link_table
+    args, fins = lt.plan.cylinders
+    rows = np.column_stack(args)
+    assert len(np.unique(rows, axis=0)) == len(rows)  # every column of h distinct
+    links = np.concatenate([f[1] for f in fins])
+    types = {int(ConnectionType.COUPLING_MACHINE), int(ConnectionType.COUPLING_AMBIENT)}
+    coupling = [i for i in links if int(lt.type_id[i]) in types]
+    assert len(coupling) == 2
+    cols = {int(c) for f in fins for c, i in zip(f[0], f[1], strict=True) if i in coupling}
+    assert len(cols) == 1
+    assert len(rows) == len(links) - 1
