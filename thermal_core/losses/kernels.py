@@ -17,6 +17,15 @@ bearing loads of a shaft with more than one force point stay with numpy: their m
 are matrix-vector products (BLAS, whose rounding depends on its kernels and the memory
 layout), see :class:`thermal_core.losses.batch.ShaftLoads`.
 
+:func:`skf2004_group_moments` gives the G_rr, G_sl of the SKF forms alone (for the lossless
+first pass, whose loads depend on the load only; :func:`skf2004_group_powers` takes them
+given), :func:`skf2004_speed_factors` the SKF factors that depend on speed and viscosity
+(:func:`thermal_core.losses.bearings.skf2004._speed_factors_skf`). The churning moment
+coefficient of Changenet et al. (2011) of the per-gear arrays of the loss model
+(:func:`churning_coefficient_kernel`) restates
+:func:`thermal_core.losses.churning.churning_moment_coefficient_changenet_2011` in the same
+way (its per-gear factors computed by numpy as there).
+
 Every function is compiled with ``@njit(cache=True)``; :func:`warm_loss_kernels` compiles
 (or loads) them ahead of a simulation (``make install`` via
 :mod:`thermal_core.solver.warm`).
@@ -43,7 +52,10 @@ __all__ = [
     "SKF_KIND_FOUR_POINT",
     "SKF_KIND_TAPERED",
     "bearing_loads_kernel",
+    "churning_coefficient_kernel",
+    "skf2004_group_moments",
     "skf2004_group_powers",
+    "skf2004_speed_factors",
     "warm_loss_kernels",
 ]
 
@@ -62,9 +74,66 @@ _FIVE_THIRDS = 5.0 / 3.0
 _FOUR_THIRDS = 4.0 / 3.0
 
 
+@njit(cache=True, inline="always")
+def _skf_sin_unloaded(kind, cst):  # pragma: no cover - compiled
+    """Per bearing of the deep-groove form: sin alpha_F at F_a = 1 N, the value its
+    G_rr uses wherever F_a is at most ``fa_zero`` (computed as there)."""
+    out = np.empty(cst.shape[1])
+    if kind == 0:
+        for j in range(cst.shape[1]):
+            out[j] = math.sin(cst[7, j] * (1.0 / cst[2, j]) ** 0.24)
+    return out
+
+
+@njit(cache=True, inline="always")
+def _skf_moments(kind, fr, fa, n_ij, cst, j, fa_zero, sin_1):  # pragma: no cover - compiled
+    """(G_rr, G_sl) of one bearing and step of the SKF 2004 model (the forms and ``cst``
+    rows of :func:`skf2004_group_powers`) from |F_r|, |F_a| [N] and the speed [1/min];
+    ``sin_1`` of :func:`_skf_sin_unloaded`."""
+    if kind == 0:
+        if fa > fa_zero:
+            fa_over_sin = fa / math.sin(cst[7, j] * (fa / cst[2, j]) ** 0.24)
+        else:  # alpha_F at F_a = 1 N, the same for every step
+            fa_over_sin = fa / sin_1[j]
+        G_rr = cst[0, j] * (fr + cst[1, j] * fa_over_sin) ** 0.54
+        if fa > fa_zero:
+            G_sl = cst[3, j] * (cst[4, j] * np.cbrt(
+                fr ** 5.0 + cst[5, j] * fa ** 3.0 * fa_over_sin))
+        else:
+            G_sl = cst[3, j] * (cst[6, j] * fr ** _FIVE_THIRDS)
+    elif kind == 1:
+        nn = n_ij * n_ij
+        G_rr = cst[0, j] * (fr + cst[1, j] * nn + cst[4, j] * fa) ** 0.54
+        G_sl = cst[3, j] * ((fr + cst[2, j] * nn) ** _FOUR_THIRDS
+                            + cst[5, j] * fa ** _FOUR_THIRDS)
+    elif kind == 2:
+        G_rr = cst[0, j] * fr ** 0.31
+        G_sl = cst[1, j] * fa + cst[2, j] * fr
+    else:
+        G_rr = cst[0, j] * (fr + cst[1, j] * fa) ** 0.31
+        G_sl = cst[2, j] * (fr + cst[3, j] * fa)
+    return G_rr, G_sl
+
+
+@njit(cache=True)
+def skf2004_group_moments(kind, Fr, Fa, cols, n, cst, fa_zero, G_rr,
+                          G_sl):  # pragma: no cover - compiled
+    """G_rr and G_sl of one bearing type of the SKF 2004 model into ``G_rr``, ``G_sl``
+    (steps, group bearings), from the loads ``Fr``, ``Fa`` (steps, n_bearings) of the
+    group's columns ``cols``: the forms and constants of :func:`skf2004_group_powers`
+    (SKF General Catalogue 6000 (2005), "The SKF model for calculating the frictional
+    moment")."""
+    sin_1 = _skf_sin_unloaded(kind, cst)
+    for i in range(Fr.shape[0]):
+        for j in range(cols.shape[0]):
+            c = cols[j]
+            G_rr[i, j], G_sl[i, j] = _skf_moments(kind, abs(Fr[i, c]), abs(Fa[i, c]),
+                                                  n[i, j], cst, j, fa_zero, sin_1)
+
+
 @njit(cache=True)
 def skf2004_group_powers(kind, Fr, Fa, cols, n, a, b, mu_sl, no_load_Nm, aw, cst, fa_zero,
-                         P_tot, P_load):  # pragma: no cover - compiled
+                         P_tot, P_load, given, G_rr, G_sl):  # pragma: no cover - compiled
     """Power losses of one bearing type of the SKF 2004 model [W] into the columns ``cols``.
 
     M_load = phi_ish phi_rs G_rr (nu n)^0.6 + G_sl mu_sl [N mm], P_load = 1e-3 M_load
@@ -89,37 +158,54 @@ def skf2004_group_powers(kind, Fr, Fa, cols, n, a, b, mu_sl, no_load_Nm, aw, cst
     The step-dependent factors come in per (step, group bearing): ``n`` [1/min] (four-point
     form), ``a`` = phi_ish phi_rs, ``b`` = (nu n)^0.6, ``mu_sl``, ``no_load_Nm`` (drag and
     seal [N m]) and ``aw`` = |omega| [rad/s].
+
+    ``given``: G_rr and G_sl are read from ``G_rr``, ``G_sl`` (steps, group bearings; of
+    :func:`skf2004_group_moments`, e.g. of the lossless first pass, whose loads depend on
+    the load only) instead of computed from ``Fr``, ``Fa``.
     """
-    steps = Fr.shape[0]
+    steps = P_tot.shape[0]
     g = cols.shape[0]
+    sin_1 = _skf_sin_unloaded(kind, cst)
     for i in range(steps):
         for j in range(g):
             c = cols[j]
-            fr = abs(Fr[i, c])
-            fa = abs(Fa[i, c])
-            if kind == 0:
-                fa_s = fa if fa > fa_zero else 1.0
-                fa_over_sin = fa / math.sin(cst[7, j] * (fa_s / cst[2, j]) ** 0.24)
-                G_rr = cst[0, j] * (fr + cst[1, j] * fa_over_sin) ** 0.54
-                if fa > fa_zero:
-                    G_sl = cst[3, j] * (cst[4, j] * np.cbrt(
-                        fr ** 5.0 + cst[5, j] * fa ** 3.0 * fa_over_sin))
-                else:
-                    G_sl = cst[3, j] * (cst[6, j] * fr ** _FIVE_THIRDS)
-            elif kind == 1:
-                nn = n[i, j] * n[i, j]
-                G_rr = cst[0, j] * (fr + cst[1, j] * nn + cst[4, j] * fa) ** 0.54
-                G_sl = cst[3, j] * ((fr + cst[2, j] * nn) ** _FOUR_THIRDS
-                                    + cst[5, j] * fa ** _FOUR_THIRDS)
-            elif kind == 2:
-                G_rr = cst[0, j] * fr ** 0.31
-                G_sl = cst[1, j] * fa + cst[2, j] * fr
+            if given:
+                Grr = G_rr[i, j]
+                Gsl = G_sl[i, j]
             else:
-                G_rr = cst[0, j] * (fr + cst[1, j] * fa) ** 0.31
-                G_sl = cst[2, j] * (fr + cst[3, j] * fa)
-            load = 1e-3 * (a[i, j] * (G_rr * b[i, j]) + G_sl * mu_sl[i, j])
+                Grr, Gsl = _skf_moments(kind, abs(Fr[i, c]), abs(Fa[i, c]), n[i, j], cst, j,
+                                        fa_zero, sin_1)
+            load = 1e-3 * (a[i, j] * (Grr * b[i, j]) + Gsl * mu_sl[i, j])
             P_load[i, c] = load * aw[i, j]
             P_tot[i, c] = (no_load_Nm[i, j] + load) * aw[i, j]
+
+
+@njit(cache=True, error_model="numpy")
+def skf2004_speed_factors(nu, cols, n, c_ish, neg_K_rs, dD, sq, d_m, mu_bl, mu_e, a, b,
+                          mu_sl):  # pragma: no cover - compiled
+    """The SKF 2004 factors that depend on speed and viscosity only, into ``a`` = phi_ish
+    phi_rs, ``b`` = (nu n)^0.6 and ``mu_sl`` (steps, group bearings):
+
+    phi_ish = 1 / (1 + 1.84e-9 (n d_m)^1.28 nu^0.64), phi_rs = exp(-K_rs nu n (d + D)
+    sqrt(K_z / (2 (D - d)))), mu_sl = phi_bl mu_bl + (1 - phi_bl) mu_EHL, phi_bl =
+    exp(-2.6e-8 (n nu)^1.4 d_m) (SKF General Catalogue 6000 (2005), "The SKF model for
+    calculating the frictional moment"; inputs in mm, 1/min, mm2/s), with the operations of
+    :func:`thermal_core.losses.bearings.skf2004._speed_factors_skf` in its order. ``nu``
+    [m2/s] (steps, n_bearings) of the group's columns ``cols``; ``n`` [1/min] and ``c_ish``
+    = 1.84e-9 (n d_m)^1.28 per (step, group bearing), which depend on the speed only;
+    per bearing ``neg_K_rs`` = -K_rs, ``dD`` = d + D, ``sq`` = sqrt(K_z / (2 (D - d))),
+    ``d_m``, ``mu_bl``, ``mu_e`` = mu_EHL.
+    """
+    for i in range(n.shape[0]):
+        for j in range(cols.shape[0]):
+            nu_mm = 1e6 * nu[i, cols[j]]
+            nun = nu_mm * n[i, j]
+            phi_ish = 1.0 / (1.0 + c_ish[i, j] * nu_mm ** 0.64)
+            phi_rs = math.exp(neg_K_rs[j] * nun * dD[j] * sq[j])
+            phi_bl = math.exp(-2.6e-8 * nun ** 1.4 * d_m[j])
+            a[i, j] = phi_ish * phi_rs
+            b[i, j] = nun ** 0.6
+            mu_sl[i, j] = phi_bl * mu_bl[j] + (1.0 - phi_bl) * mu_e[j]
 
 
 @njit(cache=True)
@@ -180,15 +266,89 @@ def bearing_loads_kernel(T, d_w, tan_a, axial, cos_p, sin_p, shaft_pt, shaft_rul
             Fa[i, bB] = 0.0 if on_A else mag
 
 
+@njit(cache=True, inline="always", error_model="numpy")
+def _npmax(a, b):  # pragma: no cover - compiled
+    """``np.maximum`` of two floats (NaN propagates)."""
+    if a != a:
+        return a
+    if b != b:
+        return b
+    return a if a >= b else b
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _npmin(a, b):  # pragma: no cover - compiled
+    """``np.minimum`` of two floats (NaN propagates)."""
+    if a != a:
+        return a
+    if b != b:
+        return b
+    return a if a <= b else b
+
+
+@njit(cache=True, error_model="numpy")
+def churning_coefficient_kernel(omega, h, nu, R_p, b, cb, VD_low, VD_high, bD_low, bD_high,
+                                g, w_standstill, re_critical, ups_low, ups_scale,
+                                out):  # pragma: no cover - compiled
+    """Churning moment coefficient C_m [-] of Changenet et al. (2011) into ``out``.
+
+    Per step and gear (``omega``, ``h`` [m], ``nu`` [m2/s] of shape (steps, n_gears); the
+    per-gear ``R_p``, ``b`` [m]): Re = |omega| R_p b / nu, Fr = omega^2 R_p / g, Upsilon =
+    omega^2 (R_p b m)^(1/3) (``cb`` = cbrt(R_p b m)), h/D with D = 2 R_p and h clipped to
+    [0, 2 R_p];
+
+    - Upsilon < 750: k (h/D)^0.45 (V0/D^3)^0.1 Fr^-0.6 (b/D)^0.21, k = 1.366 Re^-0.21 below
+      Re 4000, else 0.239;
+    - Upsilon > 1250: k (h/D)^0.1 (V0/D^3)^-0.35 Fr^-0.88 (b/D)^0.85, k = 20.797 Re^-0.21
+      below Re 4000, else 3.644;
+    - linear in Upsilon between (weight (Upsilon - 750) ``ups_scale``, ``ups_scale`` = 1/500);
+
+    0 where |omega| <= ``w_standstill`` or h <= 0 (Changenet, Leprince, Ville, Velex,
+    J. Mech. Des. 133 (2011) 121009; the table and sources of
+    :func:`thermal_core.losses.churning.churning_moment_coefficient_changenet_2011`, whose
+    operations these are, in its order). ``VD_low``, ``VD_high``, ``bD_low``, ``bD_high``:
+    (V0/D^3)^0.1, (V0/D^3)^-0.35, (b/D)^0.21, (b/D)^0.85 per gear.
+    """
+    for i in range(omega.shape[0]):
+        for j in range(omega.shape[1]):
+            Rp = R_p[j]
+            w_abs = abs(omega[i, j])
+            hc = _npmin(_npmax(h[i, j], 0.0), 2.0 * Rp)
+            active = (w_abs > w_standstill) and (hc > 0.0)
+            w_s = w_abs if active else 1.0
+            h_s = hc if active else Rp
+            D = 2.0 * Rp
+            Re = w_s * Rp * b[j] / nu[i, j]
+            w2 = w_s * w_s
+            Fr = w2 * Rp / g
+            ups = w2 * cb[j]
+            hD = h_s / D
+            re_term = Re ** -0.21
+            if Re < re_critical:
+                k_low = 1.366 * re_term
+                k_high = 20.797 * re_term
+            else:
+                k_low = 0.239
+                k_high = 3.644
+            c_low = k_low * hD ** 0.45 * VD_low[j] * Fr ** -0.6 * bD_low[j]
+            c_high = k_high * hD ** 0.1 * VD_high[j] * Fr ** -0.88 * bD_high[j]
+            wt = _npmin(_npmax((ups - ups_low) * ups_scale, 0.0), 1.0)
+            C_m = c_low + wt * (c_high - c_low)
+            out[i, j] = C_m if active else 0.0
+
+
 def warm_loss_kernels() -> tuple:
     """Compile (or load from the cache) every kernel of this module with the argument types
     of a simulation; returns the kernels (their ``stats`` count the cache hits and misses)."""
     z2 = np.zeros((2, 2))
     cols = np.arange(2, dtype=np.int64)
     for kind in range(4):
-        skf2004_group_powers(kind, z2 + 1.0, z2 + 1.0, cols, z2 + 1.0, z2 + 1.0, z2 + 1.0,
-                             z2 + 0.1, z2, z2 + 1.0, np.ones((8, 2)), 1e-3, z2.copy(),
-                             z2.copy())
+        for given in (False, True):
+            skf2004_group_powers(kind, z2 + 1.0, z2 + 1.0, cols, z2 + 1.0, z2 + 1.0, z2 + 1.0,
+                                 z2 + 0.1, z2, z2 + 1.0, np.ones((8, 2)), 1e-3, z2.copy(),
+                                 z2.copy(), given, z2 + 1.0, z2 + 1.0)
+        skf2004_group_moments(kind, z2 + 1.0, z2 + 1.0, cols, z2 + 1.0, np.ones((8, 2)), 1e-3,
+                              z2.copy(), z2.copy())
     one = np.ones(2)
     for T in (z2 + 1.0, np.asfortranarray(z2 + 1.0)):  # the layouts of numpy's mesh torques
         F = [np.empty_like(T) for _ in range(3)]
@@ -196,4 +356,10 @@ def warm_loss_kernels() -> tuple:
                              np.zeros(1, dtype=np.int64), np.array([[0, 1]], dtype=np.int64),
                              np.zeros(1, dtype=np.bool_), one, one, one, *F, z2.copy(),
                              z2.copy())
-    return skf2004_group_powers, bearing_loads_kernel
+    c1 = np.ones(2)
+    churning_coefficient_kernel(z2 + 1.0, z2 + 1e-3, z2 + 1e-5, c1, c1, c1, c1, c1, c1, c1,
+                                9.81, 1e-6, 4000.0, 750.0, 0.002, z2.copy())
+    skf2004_speed_factors(z2 + 1e-5, cols, z2 + 1.0, z2 + 1.0, c1, c1, c1, c1, c1, c1,
+                          z2.copy(), z2.copy(), z2.copy())
+    return (skf2004_group_powers, bearing_loads_kernel, churning_coefficient_kernel,
+            skf2004_group_moments, skf2004_speed_factors)

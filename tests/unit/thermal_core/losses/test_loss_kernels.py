@@ -17,16 +17,31 @@ import numpy as np
 import pytest
 
 from thermal_core.config import ModelsConfig
+from thermal_core.errors import InputError
 from thermal_core.gearbox import build_gearbox, load_gearbox
 from thermal_core.load_case import LoadSteps
-from thermal_core.losses.batch import BearingPasses, ShaftLoads, skf2004_group_constants
+from thermal_core.losses.batch import (
+    BearingPasses,
+    ShaftLoads,
+    skf2004_group_constants,
+    skf2004_pass_moments,
+    skf2004_speed_terms,
+)
 from thermal_core.losses.bearings import BEARING_TYPES, bearing_torque_skf2004
+from thermal_core.losses.bearings import skf2004 as skf
+from thermal_core.losses.churning import (
+    _churning_coefficient_numpy,
+    churning_moment_coefficient_changenet_2011,
+)
 from thermal_core.losses.elements import bearing_groups
 from thermal_core.losses.evaluation import bearing_powers
 from thermal_core.losses.gearbox_losses import LossModel
 from thermal_core.losses.kernels import (
     bearing_loads_kernel,
+    churning_coefficient_kernel,
+    skf2004_group_moments,
     skf2004_group_powers,
+    skf2004_speed_factors,
     warm_loss_kernels,
 )
 from thermal_core.losses.shaft_statics import bearing_loads
@@ -102,6 +117,23 @@ def test_skf2004_passes_match_reference(btype, options):
         ref = bearing_powers(groups, bearing_torque_skf2004, Fr, Fa, w, nu)
         for f, r in zip(fast, ref, strict=True):
             assert_same(f, r)
+        # the load moments evaluated beforehand (the lossless pass) give the same powers,
+        # and so do the speed terms evaluated beforehand
+        moments = skf2004_pass_moments(groups, consts, Fr, Fa, w)
+        for f, g in zip(fast, passes.powers(Fr, Fa, moments), strict=True):
+            np.testing.assert_array_equal(g, f)
+        given = BearingPasses(groups, bearing_torque_skf2004, consts, w, nu,
+                              skf2004_speed_terms(groups, consts, w))
+        for f, g in zip(fast, given.powers(Fr, Fa), strict=True):
+            np.testing.assert_array_equal(g, f)
+    # the factors of the kernel and of the numpy reference
+    (c,) = consts
+    n = np.abs(w) * (60.0 / (2.0 * np.pi))  # rad/s to 1/min, as the reference
+    ref = skf._speed_factors_skf(c["type"], c["d_mm"], c["D_mm"], c["d_m"], n, 1e6 * nu,
+                                 c["opts"]["K_rs"], c["opts"]["mu_bl"], c["opts"]["mu_EHL"])
+    fast = passes._fast[0][5:8]
+    for f, r in zip(fast, ref, strict=True):
+        assert_same(f, np.broadcast_to(r, f.shape))
 
 
 def test_skf2004_group_constants_refers_unsupported_options_to_the_reference():
@@ -220,7 +252,8 @@ def test_node_powers_stacked_equals_one_by_one(steps):
 
 def test_warm_loss_kernels_cover_the_evaluation():
     kernels = warm_loss_kernels()
-    assert kernels == (skf2004_group_powers, bearing_loads_kernel)
+    assert kernels == (skf2004_group_powers, bearing_loads_kernel, churning_coefficient_kernel,
+                       skf2004_group_moments, skf2004_speed_factors)
     before = [len(k.signatures) for k in kernels]
     lm = _model().loss_model
     rng = np.random.default_rng(5)
@@ -246,3 +279,88 @@ def test_step_terms_raise_as_the_evaluations_one_by_one():
         step_terms(m, ld, T, 24.0)
     assert str(stacked.value) == str(one_by_one.value)
     assert "703.15" in str(stacked.value)
+
+
+def _churning_inputs(rng, steps, n_gears=4):
+    """Speeds over standstill and every regime, depths below 0 to above 2 R_p, viscosities
+    across the laminar and turbulent rows."""
+    w = rng.choice([-1.0, 1.0], (steps, n_gears)) * 10 ** rng.uniform(-7, 3.5, (steps, n_gears))
+    w[rng.random((steps, n_gears)) < 0.05] = 0.0
+    R_p = rng.uniform(0.02, 0.15, n_gears)
+    h = rng.uniform(-0.01, 0.35, (steps, n_gears))
+    nu = 10 ** rng.uniform(-6, -3.5, (steps, n_gears))
+    return (w, R_p, rng.uniform(0.01, 0.05, n_gears), rng.uniform(1e-3, 3e-3, n_gears), h,
+            rng.uniform(5e-4, 3e-3), nu)
+
+
+@pytest.mark.parametrize("steps", [1, 3, 400])
+def test_churning_coefficient_compiled_matches_numpy(steps):
+    rng = np.random.default_rng(steps)
+    for _ in range(20):
+        args = _churning_inputs(rng, steps)
+        fast = churning_moment_coefficient_changenet_2011(*args)
+        ref = _churning_coefficient_numpy(*args, 9.80665)
+        assert_same(fast, ref)
+        assert np.count_nonzero(fast != ref) <= fast.size // 100  # bitwise on libm
+        assert np.count_nonzero(ref == 0.0) == np.count_nonzero(fast == 0.0)
+
+
+def test_churning_coefficient_other_shapes_take_numpy():
+    rng = np.random.default_rng(3)
+    w, R_p, b, m, h, V0, nu = _churning_inputs(rng, 5, 1)
+    for shaped in ((w[:, 0], R_p[0], b[0], m[0], h[:, 0], V0, nu[:, 0]),  # 1-D, scalars
+                   (w, R_p, b, m, h, V0, float(nu[0, 0])),  # scalar viscosity
+                   (w[0, 0], R_p[0], b[0], m[0], h[0, 0], V0, nu[0, 0])):  # scalars
+        fast = churning_moment_coefficient_changenet_2011(*shaped)
+        np.testing.assert_array_equal(fast, _churning_coefficient_numpy(*shaped, 9.80665))
+
+
+@pytest.mark.parametrize(("bearing", "options", "compiled"),
+                         [(None, None, True), (None, {"V_M": 1.2e-3}, True),
+                          ("palmgren", None, True), (None, None, False)])
+def test_lossless_pass_gives_the_same_losses(bearing, options, compiled):
+    lm = LossModel(_id3(bearing), immersion_m=IMMERSION_M, bearing_options=options,
+                   compiled=compiled)
+    rng = np.random.default_rng(21)
+    for steps in (1, 2, 20, 333):
+        w, t, T = _inputs(rng, steps)
+        lp = lm.lossless_pass(w, t)
+        assert lp.steps == steps
+        ref = lm.evaluate(w, t, T)
+        for res in (lm.evaluate(w, t, T, lossless=lp),
+                    lm.evaluate(np.tile(w, 2), np.tile(t, 2), np.vstack([T, T + 1.0]),
+                                lossless=lp.tile(2)).take_rows(slice(0, steps))):
+            np.testing.assert_array_equal(res.loss_W, ref.loss_W)
+            np.testing.assert_array_equal(res.load_dependent_W, ref.load_dependent_W)
+    with pytest.raises(InputError, match="lossless: 2 steps, the inputs have 3"):
+        lm.evaluate(np.ones(3), np.ones(3), 330.0, lossless=lm.lossless_pass([1.0, 2.0], 1.0))
+
+
+def test_load_windows_cut_the_lossless_pass():
+    from thermal_core.coupling import slice_load
+
+    m = _model()
+    rng = np.random.default_rng(8)
+    steps = 60
+    w, t, _ = _inputs(rng, steps)
+    ld = load_state(m, LoadSteps("x", np.arange(steps + 1.0), w, t))
+    assert ld.lossless is not None and ld.lossless.steps == steps
+    T = rng.uniform(20.0, 120.0, (steps, m.network.n))
+    for a, b in ((0, 20), (20, 59), (59, 60), (7, 8)):
+        win = slice_load(ld, a, b)
+        if b - a == 1:
+            assert win.lossless is None  # one row: evaluated by the loss model
+        else:
+            lp = win.lossless
+            assert lp.steps == b - a
+            np.testing.assert_array_equal(lp.Fr, ld.lossless.Fr[a:b])
+            for x, y in zip(lp.T_near, ld.lossless.T_near, strict=True):
+                np.testing.assert_array_equal(x, y[a:b])
+            for x, y in zip(lp.moments, ld.lossless.moments, strict=True):
+                np.testing.assert_array_equal(x[1], y[1][a:b])
+        bare = dataclasses.replace(win, lossless=None)
+        for (r1, P1), (r2, P2) in zip(node_powers_stacked(m, win, [T[a:b], T[a:b] + 1.0]),
+                                      node_powers_stacked(m, bare, [T[a:b], T[a:b] + 1.0]),
+                                      strict=True):
+            np.testing.assert_array_equal(P1, P2)
+            np.testing.assert_array_equal(r1.loss_W, r2.loss_W)
