@@ -9,7 +9,10 @@ worker loads the compiled solver at start, :func:`thermal_core.solver.warm.warm_
 so its first design should cost what its second does). Each run also reports the peak of
 the resident memory of all its processes together (the run, the forkserver and the workers:
 the sum of their proportional set sizes, shared pages counted once, sampled every 0.2 s from
-``/proc``; Linux only, else not shown).
+``/proc``; Linux only, else not shown). The rates are also given from the end of the first
+generation on, without the run's start, the pool's start and the first population's
+screening, beside the ceiling of this machine: two independent processes evaluating the base
+design side by side, over one alone.
 
 Run: ``python studies/bench_optimize.py [--pop N] [--gens N] [--quick] [--out DIR]``.
 """
@@ -23,6 +26,8 @@ import tempfile
 import threading
 import time
 from pathlib import Path
+
+import pandas as pd
 
 from optimizer.backends import make_backend
 from optimizer.gearbox.problem import GearboxProblemOptions, gearbox_problem
@@ -43,6 +48,33 @@ def fresh_worker(spec) -> dict:
         pool.close()
     return {"pool_to_first_record_s": t1 - t0, "first_eval_s": first.eval_time_s,
             "second_eval_s": second.eval_time_s}
+
+
+def _timed_evaluations(spec, k: int) -> float:
+    """Wall time of ``k`` evaluations of the base design in this process [s] (after one)."""
+    spec.evaluate(dict(spec.base_design))
+    t0 = time.perf_counter()
+    for _ in range(k):
+        spec.evaluate(dict(spec.base_design))
+    return time.perf_counter() - t0
+
+
+def machine_ceiling(spec, k: int) -> float:
+    """Evaluations per second of two independent processes side by side over one alone:
+    what two workers can reach on this machine at best (shared cores, caches and memory
+    bandwidth), without the optimiser's own costs. Each process runs ``k`` evaluations of
+    the base design with one BLAS thread."""
+    import multiprocessing
+
+    from optimizer.worker_env import single_thread_workers
+
+    single_thread_workers()
+    ctx = multiprocessing.get_context("spawn")
+    with ctx.Pool(1) as one:
+        t1 = one.apply(_timed_evaluations, (spec, k))
+    with ctx.Pool(2) as two:
+        ts = two.starmap(_timed_evaluations, [(spec, k), (spec, k)])
+    return sum(k / t for t in ts) / (k / t1)
 
 
 def _rss_kib(pid: int) -> int:
@@ -108,7 +140,20 @@ def run(spec, workers: int, pop: int, gens: int, root: Path) -> dict:
     wall = time.perf_counter() - t0
     n = res.n_evaluations
     return {"workers": workers, "evaluations": n, "wall_s": wall, "per_s": n / wall,
+            "steady_per_s": steady_rate(res.generations),
             "peak_resident_MiB": mem.peak_mib}
+
+
+def steady_rate(generations) -> float:
+    """New evaluations per second from the end of the first generation to the end of the
+    last (the start of a run, a pool's start and the first population's screening left
+    out); NaN with fewer than two generations."""
+    g = generations.sort_values("gen")
+    if len(g) < 2:
+        return float("nan")
+    t = pd.to_datetime(g["created_at"])
+    dt = (t.iloc[-1] - t.iloc[0]).total_seconds()
+    return float(g["n_new"].iloc[1:].sum() / dt) if dt > 0 else float("nan")
 
 
 def _mem(row: dict) -> str:
@@ -137,6 +182,13 @@ def main(argv=None) -> int:
                        f"{r['evaluations']} evaluations in {r['wall_s']:.1f} s = "
                        f"{r['per_s']:.2f} /s" + _mem(r) for r in rows)
           + f" | 2 workers / 1 worker = {two['per_s'] / one['per_s']:.2f}x")
+    k = 1 if a.quick else 10
+    print(f"two independent processes, {k} base-design evaluations each, over one alone: "
+          f"{machine_ceiling(spec, k):.2f}x (the most two workers can reach here"
+          + ("; --quick: one evaluation each, a smoke test only)" if a.quick else ")"))
+    if gens > 1:
+        print(f"after the first generation: 1 worker {one['steady_per_s']:.2f} /s, 2 workers "
+              f"{two['steady_per_s']:.2f} /s = {two['steady_per_s'] / one['steady_per_s']:.2f}x")
     if a.out:
         a.out.mkdir(parents=True, exist_ok=True)
         (a.out / "bench_optimize.json").write_text(
