@@ -46,6 +46,9 @@ import math
 import numpy as np
 from numba import njit
 
+from thermal_core.compiled_math import npmax as _npmax
+from thermal_core.compiled_math import npmin as _npmin
+
 __all__ = [
     "SKF_KIND_CYLINDRICAL",
     "SKF_KIND_DEEP_GROOVE",
@@ -264,26 +267,6 @@ def bearing_loads_kernel(T, d_w, tan_a, axial, cos_p, sin_p, shaft_pt, shaft_rul
                 on_A = (Sy > 0.0) == shaft_yA_gt_yB[s]
             Fa[i, bA] = mag if on_A else 0.0
             Fa[i, bB] = 0.0 if on_A else mag
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _npmax(a, b):  # pragma: no cover - compiled
-    """``np.maximum`` of two floats (NaN propagates)."""
-    if a != a:
-        return a
-    if b != b:
-        return b
-    return a if a >= b else b
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _npmin(a, b):  # pragma: no cover - compiled
-    """``np.minimum`` of two floats (NaN propagates)."""
-    if a != a:
-        return a
-    if b != b:
-        return b
-    return a if a <= b else b
 
 
 @njit(cache=True, error_model="numpy")

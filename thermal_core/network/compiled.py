@@ -45,6 +45,7 @@ import math
 import numpy as np
 from numba import njit
 
+from thermal_core.compiled_math import npmax as _npmax
 from thermal_core.correlations.forced_convection import RE_TRANSITION_FLAT_PLATE
 from thermal_core.correlations.free_convection import STANDARD_GRAVITY
 from thermal_core.correlations.radiation import SIGMA
@@ -92,16 +93,6 @@ _NEG_K_EXP = float(-_K_EXP)
 _RE_C = RE_TRANSITION_FLAT_PLATE
 _A_INCROPERA = 0.037 * _RE_C**0.8 - 0.664 * _RE_C**0.5
 _G = STANDARD_GRAVITY
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _npmax(a, b):  # pragma: no cover - compiled
-    """``np.maximum`` of two floats (NaN propagates)."""
-    if a != a:
-        return a
-    if b != b:
-        return b
-    return a if a >= b else b
 
 
 @njit(cache=True, inline="always", error_model="numpy")

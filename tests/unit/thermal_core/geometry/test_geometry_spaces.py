@@ -141,6 +141,15 @@ def test_sump_of_a_horizontal_cylinder_matches_the_circular_segment():
         assert sump.oil_level_z(v) == pytest.approx(d - R, abs=2e-4)
 
 
+def _width_alone(z, s, centers, fills):
+    """:func:`free_width` of one slab ``s`` on its own (the reference of :func:`free_widths`)."""
+    pres = np.flatnonzero(s.present)
+    keep = s.present[s.iv_group]
+    ann = np.column_stack([centers[s.iv_group[keep]], s.iv_lo[keep], s.iv_hi[keep],
+                           [fills[int(e)] for e in s.iv_id[keep]]]).reshape(-1, 5)
+    return free_width(z, np.column_stack([centers[pres], s.rc[pres]]), ann, s.cbox)
+
+
 def test_free_widths_of_many_slabs_equal_each_slab_alone():
     """Shared layouts, heights outside every disc, a box and a slab without a group."""
     rng = np.random.default_rng(3)
@@ -161,13 +170,7 @@ def test_free_widths_of_many_slabs_equal_each_slab_alone():
     widths = free_widths(z, slabs, centers, fills)
     assert sorted(widths) == [i for i in range(len(slabs)) if i != 5]
     for i, w in widths.items():
-        s = slabs[i]
-        pres = np.flatnonzero(s.present)
-        keep = s.present[s.iv_group]
-        ann = np.column_stack([centers[s.iv_group[keep]], s.iv_lo[keep], s.iv_hi[keep],
-                               [fills[int(e)] for e in s.iv_id[keep]]]).reshape(-1, 5)
-        alone = free_width(z, np.column_stack([centers[pres], s.rc[pres]]), ann, s.cbox)
-        assert np.array_equal(w, alone), i
+        assert np.array_equal(w, _width_alone(z, slabs[i], centers, fills)), i
     low = z < -0.07  # below every disc: only the box has free width
     assert np.all(widths[0][low] == 0.0) and widths[2][low].max() > 0.1
 
@@ -194,13 +197,7 @@ def test_free_widths_with_shared_discs_and_annuli_equal_each_slab_alone():
     z = np.linspace(-0.11, 0.16, 257)
     widths = free_widths(z, slabs, centers, fills)
     for i, w in widths.items():
-        s = slabs[i]
-        pres = np.flatnonzero(s.present)
-        keep = s.present[s.iv_group]
-        ann = np.column_stack([centers[s.iv_group[keep]], s.iv_lo[keep], s.iv_hi[keep],
-                               [fills[int(e)] for e in s.iv_id[keep]]]).reshape(-1, 5)
-        alone = free_width(z, np.column_stack([centers[pres], s.rc[pres]]), ann, s.cbox)
-        assert np.array_equal(w, alone), i
+        assert np.array_equal(w, _width_alone(z, slabs[i], centers, fills)), i
 
 
 def test_free_volume_below_equals_the_full_table(geo):
