@@ -86,3 +86,23 @@ def test_base_without_vehicle_is_rejected(tmp_path, capsys):
     assert main(["optimize", "--base", "paper_example", "--preset", "smoke",
                  "--out", str(tmp_path / "r"), "--no-progress"]) == 2
     assert "[vehicle]" in capsys.readouterr().err
+
+
+def test_a_sump_whose_end_walls_leave_the_housing_is_graded_not_failed():
+    """A design whose auto sump reaches past its group's housing by the wall thickness is an
+    infeasible design with a graded geometry value (how far the wall sticks out over the
+    overlap scale), not a failure with the full penalty."""
+    from optimizer.gearbox.problem import OVERLAP_SCALE_M, gearbox_problem
+    from optimizer.records import design_hash, evaluate_design
+
+    spec = gearbox_problem()
+    d = {"stage1.pinion_teeth": 23, "stage1.ratio": 2.3298715615418883,
+         "stage1.module_mm": 1.75, "stage1.angle_deg": 289.81082238298836,
+         "stage2.pinion_teeth": 19, "stage2.module_mm": 2.5,
+         "stage2.rel_angle_deg": 40.76873299795736, "oil_volume_dm3": 0.8172786955456876}
+    rec = evaluate_design(spec.evaluate, d, spec.objectives, spec.constraints, design_hash(d))
+    assert rec.error.startswith("InfeasibleDesign: housing.sump.y_mm: the sump's end walls")
+    wall_m = load_gearbox("vw_id3").config.housing.wall_thickness
+    assert f"by {wall_m * 1e3:.2f} mm" in rec.error
+    assert np.isclose(rec.constraints["geometry"], wall_m / OVERLAP_SCALE_M)
+    assert not rec.feasible and not rec.extra["simulated"]

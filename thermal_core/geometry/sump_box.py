@@ -51,6 +51,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from thermal_core.geometry.collision import Finding
 from thermal_core.geometry.errors import GeometryError
 from thermal_core.geometry.tolerance import tol
 
@@ -179,8 +180,10 @@ def _plan(cfg, gearbox, profile, zoning) -> tuple[float, float, float, float]:
                             f"{profile.group}")
     t = gearbox.config.housing.wall_thickness
     if y0 - t < zoning.y0 - tol.length or y1 + t > zoning.y1 + tol.length:
-        raise GeometryError(f"housing.sump.y_mm: the sump's end walls leave the housing of "
-                            f"group {profile.group}")
+        out = max(zoning.y0 - (y0 - t), (y1 + t) - zoning.y1)  # how far a wall sticks out
+        msg = (f"housing.sump.y_mm: the sump's end walls leave the housing of group "
+               f"{profile.group} by {out * 1e3:.2f} mm")
+        raise GeometryError(msg, findings=(Finding(1, float(out), msg),))
     xc = profile.axis[0]
     return xc - 0.5 * width, xc + 0.5 * width, y0, y1
 
