@@ -134,6 +134,18 @@ def _chunks(items: list, k: int) -> list[list]:
     return out
 
 
+def _picklable(obj) -> bool:
+    """Whether ``obj`` can be sent to a pool worker (a screen defined as a lambda or a local
+    function cannot; it is then run in the run's process)."""
+    import pickle
+
+    try:
+        pickle.dumps(obj)
+    except Exception:  # PicklingError, AttributeError, TypeError: not sendable
+        return False
+    return True
+
+
 def _screen_here(spec: ProblemSpec, designs: list[dict]) -> list[float]:
     return [screen_violation(spec.screen, d) for d in designs]
 
@@ -178,6 +190,7 @@ class _Pool:
 
     def __init__(self, spec: ProblemSpec, workers: int, start_method: str | None):
         self.spec, self.workers = spec, workers
+        self.screen_sendable = spec.screen is not None and _picklable(spec.screen)
         methods = multiprocessing.get_all_start_methods()
         if start_method is None:
             start_method = "forkserver" if "forkserver" in methods else "spawn"
@@ -200,7 +213,8 @@ class _Pool:
             max_workers=self.workers,
             mp_context=self.ctx,
             initializer=_init_worker,
-            initargs=(s.evaluate, s.objectives, s.constraints, os.getpid(), s.screen),
+            initargs=(s.evaluate, s.objectives, s.constraints, os.getpid(),
+                      s.screen if self.screen_sendable else None),
         )
         for _ in range(self.workers):  # start (and warm) every worker now, not on demand
             pool.submit(_started)
@@ -246,6 +260,8 @@ class _Pool:
         workers idle while the run screens. A pool that breaks while screening is made anew
         and the designs are screened in this process.
         """
+        if not self.screen_sendable:  # a screen the workers cannot receive
+            return _screen_here(self.spec, designs)
         try:
             parts = list(self.pool.map(_pool_screen, _chunks(designs, self.workers)))
         except Exception:  # BrokenProcessPool: the screens are pure, do them here

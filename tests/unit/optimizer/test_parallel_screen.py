@@ -74,3 +74,15 @@ def test_screener_hands_only_new_designs_to_its_mapper_once():
     assert batches == [2]                       # the repeated row and the second call: cached
     assert np.array_equal(first, again) and first[0] == first[2]
     assert screener.n_screened == 2
+
+
+def test_a_screen_the_workers_cannot_receive_runs_in_the_run_process():
+    base = screened_toy_spec()
+    spec = dataclasses.replace(base, screen=lambda d: base.screen(d))  # not picklable
+    designs = [dict(spec.base_design, width_mm=w) for w in (10.0, 30.0, 39.0)]
+    pool = make_backend(spec, 2, None, "process", None)
+    try:
+        got = pool.screen(designs)
+    finally:
+        pool.close()
+    assert got == [screen_violation(screened_toy_screen, d) for d in designs]
