@@ -69,7 +69,8 @@ def machine_ceiling(spec, k: int) -> float:
     from optimizer.worker_env import single_thread_workers
 
     single_thread_workers()
-    ctx = multiprocessing.get_context("spawn")
+    ctx = multiprocessing.get_context(  # the run's forkserver, if any: preloaded
+        "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn")
     with ctx.Pool(1) as one:
         t1 = one.apply(_timed_evaluations, (spec, k))
     with ctx.Pool(2) as two:
