@@ -390,8 +390,7 @@ def _run_loop(spec: ProblemSpec, arch: Archive, s: _Settings):
 
 def _backend(spec: ProblemSpec, s: _Settings, algorithm):
     """The run's backend; the algorithm's screener (if any) screens on its workers."""
-    backend = s.backend(spec)
-    screener = getattr(algorithm, "screener", None)
+    backend, screener = s.backend(spec), getattr(algorithm, "screener", None)
     if screener is not None and spec.screen is not None:
         screener.mapper = backend.screen
     return backend
@@ -414,7 +413,8 @@ def _newest_intact_state(arch: Archive, last: int):
         try:
             algorithm = arch.read_state(gen)
         except Exception as exc:  # a damaged pickle raises almost anything
-            why = why or f"damaged ({type(exc).__name__}: {str(exc)[:80]})"
+            text = " ".join(str(exc).split())  # one line: pickle's messages hold newlines
+            why = why or f"damaged ({type(exc).__name__}: {text[:80]})"
             continue
         if gen != last:
             print(f"gearheat: warning: {newest}: {why}; resuming from the state of "

@@ -268,6 +268,21 @@ def test_no_intact_state_is_a_one_line_error(tmp_path):
         run_optimization(zdt1_spec(n_var=4), resume=res.run_dir, n_gen=3, progress=False)
 
 
+def test_a_damaged_state_whose_error_spans_lines_is_named_in_one_line(tmp_path):
+    """pickle's message for a persistent id holds a newline; the error stays one line."""
+    from optimizer.runner import run_optimization
+    from optimizer.toy_problems import zdt1_spec
+    from thermal_core.errors import InputError
+
+    res = _toy_run(tmp_path)
+    for f in (res.run_dir / "state").glob("gen_*.pkl"):
+        f.write_bytes(b"\x80\x04NQ.")  # BINPERSID without a persistent_load
+    with pytest.raises(InputError) as err:
+        run_optimization(zdt1_spec(n_var=4), resume=res.run_dir, n_gen=3, progress=False)
+    msg = str(err.value)
+    assert "\n" not in msg and "UnpicklingError: A load persistent id instruction" in msg
+
+
 @pytest.mark.parametrize("content", [b"\xff\xfe[limits]", b"# Gr\xf6\xdfe\n[limits]\n",
                                      b"x = " + b"[" * 5000 + b"]" * 5000, b"[limits\n"])
 def test_study_file_passes_the_input_boundary(capsys, tmp_path, content):
