@@ -21,6 +21,15 @@ def pid_screen(design: dict) -> dict:
     return {"pid": float(os.getpid())}
 
 
+def _pool_screen(spec, designs):
+    """The violations of ``designs`` screened by a fresh two-worker pool of ``spec``."""
+    pool = make_backend(spec, 2, None, "process", None)
+    try:
+        return pool.screen(designs)
+    finally:
+        pool.close()
+
+
 def test_chunks_keep_order_and_cover_everything():
     items = list(range(11))
     for k in (1, 2, 3, 11, 20):
@@ -33,11 +42,7 @@ def test_chunks_keep_order_and_cover_everything():
 def test_pool_screens_on_its_workers_in_order():
     spec = dataclasses.replace(screened_toy_spec(), screen=pid_screen)
     designs = [dict(spec.base_design, teeth=17 + i) for i in range(8)]
-    pool = make_backend(spec, 2, None, "process", None)
-    try:
-        pids = pool.screen(designs)
-    finally:
-        pool.close()
+    pids = _pool_screen(spec, designs)
     assert len(pids) == 8 and os.getpid() not in pids
     assert len(set(pids)) == 2                 # one chunk per worker
     assert pids[:4] == [pids[0]] * 4 and pids[4:] == [pids[4]] * 4   # in the designs' order
@@ -47,11 +52,7 @@ def test_pool_screen_gives_the_in_process_values():
     spec = screened_toy_spec()
     rng = np.random.default_rng(5)
     designs = [dict(spec.base_design, width_mm=float(w)) for w in rng.uniform(5, 40, 9)]
-    pool = make_backend(spec, 2, None, "process", None)
-    try:
-        got = pool.screen(designs)
-    finally:
-        pool.close()
+    got = _pool_screen(spec, designs)
     assert got == [screen_violation(screened_toy_screen, d) for d in designs]
     assert any(v > 0 for v in got) and any(v == 0 for v in got)
 
@@ -80,9 +81,5 @@ def test_a_screen_the_workers_cannot_receive_runs_in_the_run_process():
     base = screened_toy_spec()
     spec = dataclasses.replace(base, screen=lambda d: base.screen(d))  # not picklable
     designs = [dict(spec.base_design, width_mm=w) for w in (10.0, 30.0, 39.0)]
-    pool = make_backend(spec, 2, None, "process", None)
-    try:
-        got = pool.screen(designs)
-    finally:
-        pool.close()
+    got = _pool_screen(spec, designs)
     assert got == [screen_violation(screened_toy_screen, d) for d in designs]
