@@ -23,7 +23,6 @@ flows the exchange acts like a conductance of ``Cdot`` between the two spaces.
 
 from __future__ import annotations
 
-import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -33,6 +32,7 @@ from thermal_core.properties.mixture import mist_properties
 
 __all__ = [
     "capacity_flows",
+    "flow_plan",
     "MESH_EXCHANGE_FILL",
     "AXIAL_EXCHANGE_FACTOR",
     "tooth_space_volume_rate",
@@ -113,7 +113,7 @@ def capacity_flows(net, alpha_oil: np.ndarray, props: dict, T_oil_K: np.ndarray,
     :func:`tooth_space_volume_rate` and :func:`axial_exchange_volume_rate` (bitwise the
     same rates).
     """
-    plan = _plan(net)
+    plan = net.flow_plan
     steps = omega.shape[0]
     out = np.empty((steps, plan.row.size))
     out[:] = plan.row                          # coolant loop: constant m_dot c_p
@@ -148,22 +148,9 @@ class _FlowPlan:
     o_to: np.ndarray
 
 
-_PLANS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
-
-
-def _plan(net) -> _FlowPlan:
-    """The flow plan of ``net``, prepared once per network object."""
-    try:
-        return _PLANS[net]
-    except KeyError:
-        pass
-    except TypeError:  # not weakly referable or not hashable: prepared every call
-        return _make_plan(net)
-    plan = _PLANS[net] = _make_plan(net)
-    return plan
-
-
-def _make_plan(net) -> _FlowPlan:
+def flow_plan(net) -> _FlowPlan:
+    """The static part of :func:`capacity_flows` of a network (held by the network as
+    :attr:`~thermal_core.network.model.ThermalNetwork.flow_plan`, prepared once)."""
     k = net.flow_from.size
     row = np.zeros(k)
     oil = net.flow_kind < 2

@@ -94,6 +94,14 @@ class ThermalNetwork:
         return np.array([self._index[n] for n in names], dtype=np.int64)
 
     @cached_property
+    def flow_plan(self):
+        """The static part of the capacity flows (index arrays, mesh prefactors, the coolant
+        loop's row), prepared once (:func:`thermal_core.network.enthalpy.flow_plan`)."""
+        from thermal_core.network.enthalpy import flow_plan
+
+        return flow_plan(self)
+
+    @cached_property
     def shaft_column(self) -> dict[str, int]:
         """Shaft name -> column of the shaft-speed arrays."""
         return {s: i for i, s in enumerate(self.shafts)}
