@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 import os
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -15,9 +16,15 @@ from optimizer.toy_problems import screened_toy_screen, screened_toy_spec
 
 
 def pid_screen(design: dict) -> dict:
-    """A screen whose only violation is the process id that ran it (50 ms each, so that
-    the second worker takes the second chunk)."""
-    time.sleep(0.05)
+    """A screen whose only violation is the process id that ran it. It first marks its
+    process in ``design["meet"]`` and waits (up to 30 s) until two processes have marked
+    it, so the first chunk's worker cannot also take the second chunk while the other
+    worker is still starting (a worker that took both would wait out the 30 s)."""
+    meet = Path(design["meet"])
+    (meet / str(os.getpid())).touch()
+    end = time.monotonic() + 30.0
+    while len(list(meet.iterdir())) < 2 and time.monotonic() < end:
+        time.sleep(0.01)
     return {"pid": float(os.getpid())}
 
 
@@ -39,9 +46,9 @@ def test_chunks_keep_order_and_cover_everything():
         assert max(map(len, parts)) - min(map(len, parts)) <= 1
 
 
-def test_pool_screens_on_its_workers_in_order():
+def test_pool_screens_on_its_workers_in_order(tmp_path):
     spec = dataclasses.replace(screened_toy_spec(), screen=pid_screen)
-    designs = [dict(spec.base_design, teeth=17 + i) for i in range(8)]
+    designs = [dict(spec.base_design, teeth=17 + i, meet=str(tmp_path)) for i in range(8)]
     pids = _pool_screen(spec, designs)
     assert len(pids) == 8 and os.getpid() not in pids
     assert len(set(pids)) == 2                 # one chunk per worker
