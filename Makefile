@@ -39,8 +39,10 @@ browser:
 	    echo "make browser: no chromium and no apt-get as root: the browser test is skipped"; \
 	  fi; }
 
+# The suite on two processes (pytest-xdist): the tests are independent and write only to
+# temporary directories; `pytest` alone runs it on one.
 test: lint browser
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n 2
 
 clean:
 	rm -rf $(VENV) .pytest_cache build *.egg-info
