@@ -18,12 +18,13 @@ Where the reference temperatures come from is the coupling:
     next window twice the last, up to :data:`WINDOW_STEPS`). In each window the terms are
     evaluated from the state the window starts from, every node's shifted along the window
     by its drift (the change of its window-mean temperature between the last two windows),
-    and the window is solved with one solver step per load step: the predicted trajectory.
-    Then every step's terms are re-evaluated once at that step's predicted state and the
-    load case is solved with the full substeps: one Picard correction per step, done for all
-    steps at once. Over the WLTC of ``vw_id3`` the prediction lies within tenths of a kelvin
-    of the converged trajectory and the corrected one within 0.01 K of ``picard``; the
-    stationary heat-ups of the shipped gearboxes within 0.03 K
+    and the window is solved with one backward Euler step per load step
+    (:data:`PREDICTOR_METHOD`): the predicted trajectory. Then every step's terms are
+    re-evaluated once at that step's predicted state and the load case is solved with the
+    full substeps and the chosen method: one Picard correction per step, done for all steps
+    at once. Over the WLTC of ``vw_id3`` the prediction lies
+    within tenths of a kelvin of the converged trajectory and the corrected one within
+    0.01 K of ``picard``; 2 h stationary heat-ups of the shipped gearboxes within 0.03 K
     (``studies/coupling_agreement.py``; ``tests/integration/test_coupling.py`` holds it to
     0.1 K).
 
@@ -33,7 +34,24 @@ formula (Ascher, Petzold, Computer Methods for Ordinary Differential Equations a
 Differential-Algebraic Equations, SIAM 1998, ch. 5); with terms that vary slowly with the
 temperatures one correction leaves an error of the order of the prediction's error times
 the contraction of the iteration (Hairer, Wanner, Solving Ordinary Differential Equations
-II, 2nd ed., Springer 1996, ch. IV.8 on the convergence of simplified iterations).
+II, 2nd ed., Springer 1996, ch. IV.8 on the convergence of simplified iterations). The
+predictor may be of lower order than the corrector (Ascher and Petzold, ch. 5): the
+prediction only places the reference temperatures of the correction.
+
+Measured against ``picard`` converged to 1e-5 K (largest difference at any node and step;
+20 min at 3000 rpm / 100 N m from ambient for ``vw_id3``, ``vw_id3_contour``,
+``paper_example`` and ``coaxial_example``; 2 h at 2000 rpm / 20 N m and 4000 rpm / 80 N m
+and the WLTC 3b from 26.4 C for the ``vw_id3`` variants): a backward Euler prediction
+instead of TR-BDF2 moves none of these by more than 0.002 K (e.g. ``paper_example`` at
+3000 rpm / 100 N m 0.028 -> 0.029 K) and saves one solve per load step, about 5 ms of a
+WLTC simulation. Two cheaper corrections were rejected on the same cases: keeping the
+prediction's temperature coefficients in the correction (a simplified Newton iteration;
+one loss evaluation per step less, about 13 ms) more than doubles the stationary
+deviations (``paper_example`` 0.070 K); a prediction without the coefficients (powers
+explicit in the prediction) gives 0.03-0.06 K over the WLTC against 0.008 K. Beyond the
+shipped operating range the one correction is not enough: ``coaxial_example`` heated
+for 2 h at 4000 rpm / 80 N m to 310 C (far outside the lubricant model's range) deviates
+0.16 K from ``picard`` (with either predictor).
 """
 
 from __future__ import annotations
@@ -47,8 +65,8 @@ from thermal_core.errors import InputError
 from thermal_core.solver import make_problem, solve_transient
 from thermal_core.state import LoadState, node_powers, node_powers_stacked, operating_state
 
-__all__ = ["COUPLINGS", "WINDOW_STEPS", "StepTerms", "step_terms", "step_problem",
-           "predict_trajectory", "slice_load", "check_coupling"]
+__all__ = ["COUPLINGS", "WINDOW_STEPS", "PREDICTOR_METHOD", "StepTerms", "Prediction",
+           "step_terms", "step_problem", "predict_trajectory", "slice_load", "check_coupling"]
 
 #: The couplings of :func:`thermal_core.simulation.simulate` (``--coupling``), default first.
 COUPLINGS = ("step", "picard")
@@ -61,6 +79,11 @@ WINDOW_STEPS = 300
 #: Length of the first window [-]; each next window is twice the last, up to the window
 #: length, so that the shift rate of the prediction is known early.
 FIRST_WINDOW_STEPS = 20
+
+#: Solver method of the ``step`` coupling's prediction: backward Euler, one solve per load
+#: step (TR-BDF2 takes two), L-stable like the corrector; the corrected result moves by at
+#: most 0.005 K against a TR-BDF2 prediction (module notes).
+PREDICTOR_METHOD = "euler"
 
 
 def check_coupling(coupling: str) -> None:
@@ -107,6 +130,14 @@ def step_terms(model, ld: LoadState, T_ref: np.ndarray, amb: float,
     return StepTerms(T_ref, st, P, coeff)
 
 
+@dataclasses.dataclass(frozen=True, eq=False)
+class Prediction:
+    """The ``step`` coupling's predicted trajectory."""
+
+    T_C: np.ndarray           # (steps, n) predicted temperatures at the start of every step [C]
+    solve_s: float            # time spent in the compiled solver [s]
+
+
 def step_problem(model, ld: LoadState, cap: np.ndarray, terms: StepTerms, initial_C,
                  amb: float, substeps: int):
     """The network problem of the steps of ``ld`` with ``terms``, each step split into
@@ -125,14 +156,14 @@ def step_problem(model, ld: LoadState, cap: np.ndarray, terms: StepTerms, initia
 
 
 def predict_trajectory(model, ld: LoadState, cap: np.ndarray, T_start: float, amb: float,
-                       method: str = "trbdf2", convection: str = "model",
+                       method: str = PREDICTOR_METHOD, convection: str = "model",
                        window_steps: int = WINDOW_STEPS,
-                       extrapolate: bool = True) -> tuple[np.ndarray, float]:
+                       extrapolate: bool = True) -> Prediction:
     """The predicted temperatures at the start of every step, (steps, n) [C], and the time
     spent in the compiled solver [s].
 
-    Window by window, one solver step per load step, the window's end state the next
-    window's start. The terms of a window are evaluated at the temperatures it starts from,
+    Window by window, one solver step of ``method`` per load step, the window's end state
+    the next window's start. The terms of a window are evaluated at the temperatures it starts from,
     each node's shifted along the window by its drift rate (``extrapolate``): the change of
     its mean temperature between the last two windows over the time between their middles
     (the first from the start temperature). The means follow the heat-up and not the
@@ -166,7 +197,7 @@ def predict_trajectory(model, ld: LoadState, cap: np.ndarray, T_start: float, am
             rate = (mean - mean_prev) / (t_mid - t_prev)
             mean_prev, t_prev = mean, t_mid
         T, a, w = sol.temperatures_C[-1], b, min(2 * w, window_steps)
-    return pred, solve_s
+    return Prediction(pred, solve_s)
 
 
 def slice_load(ld: LoadState, a: int, b: int) -> LoadState:

@@ -69,7 +69,9 @@ def simulate(model: GearboxModel, load, *, method: str = "trbdf2",
         built into a model first).
     load : StationaryLoad or CycleLoad
     method : str
-        Solver method name (``trbdf2`` default, ``euler``, ``paper``).
+        Solver method name (``trbdf2`` default, ``euler``, ``paper``); the ``step``
+        coupling's prediction always takes backward Euler steps
+        (:data:`thermal_core.coupling.PREDICTOR_METHOD`), its correction this method.
     start_temp_C, ambient_C : float, optional
         Start temperature of every node and ambient temperature [C]; default the
         configured ambient for both.
@@ -188,16 +190,18 @@ def _picard(model, ld, cap, T_start, amb, method, substeps, convection, passes, 
 
 def _one_pass(model, ld, cap, T_start, amb, method, substeps, convection,
               window_steps) -> _PicardPass:
-    """The ``step`` coupling: the predicted trajectory, then every step corrected once.
+    """The ``step`` coupling: the predicted trajectory, then every step corrected once
+    (with ``method`` and ``substeps``; the prediction takes one backward Euler step per load
+    step, :data:`thermal_core.coupling.PREDICTOR_METHOD`).
 
     ``correction_K`` of the result is the largest change the correction made to the
     prediction.
     """
-    pred, solve_s = predict_trajectory(model, ld, cap, T_start, amb, method, convection,
-                                       window_steps)
-    last = _PicardPass(T=np.vstack([pred, pred[-1:]]), solve_s=solve_s)
+    pred = predict_trajectory(model, ld, cap, T_start, amb, convection=convection,
+                              window_steps=window_steps)
+    last = _PicardPass(T=np.vstack([pred.T_C, pred.T_C[-1:]]), solve_s=pred.solve_s)
     last = last.next(model, ld, cap, T_start, amb, method, substeps, None, convection)
-    change = float(np.abs(last.T[:-1] - pred).max())
+    change = float(np.abs(last.T[:-1] - pred.T_C).max())
     return replace(last, history=(), correction_K=change)
 
 

@@ -14,7 +14,10 @@ core redesign; the ``vw_id3_contour_*`` cases are those of the former shipped ``
 (the bare contour), re-written only for the new gearbox name when ``vw_id3`` got its cast
 housing and test bench, whose cases ``vw_id3_*`` were added then. The ``simulate`` cases
 were re-written when the one-pass coupling (``--coupling step``) became the default;
-the ``*_picard`` cases keep the Picard reference on the numbers it had before.
+the ``*_picard`` cases keep the Picard reference on the numbers it had before. The
+``simulate`` cases of the ``step`` coupling with TR-BDF2 were re-written again when its
+prediction became backward Euler (:data:`thermal_core.coupling.PREDICTOR_METHOD`); they
+moved by at most 0.005 K and 1e-5 of the loss energy.
 """
 
 from __future__ import annotations
