@@ -19,7 +19,10 @@ Designs are named ``D<id>`` after their row ``id`` in ``evaluations.csv``.
 from __future__ import annotations
 
 import html
+import multiprocessing
 import os
+import sys
+import threading
 from pathlib import Path
 
 import pandas as pd
@@ -74,6 +77,51 @@ def _static_figures(run: Run, hv, picks) -> list[tuple[Path, str]]:
         figs.append((sf.plot_curves(run, picks, out / "curves.png"),
                      "Temperatures of the base, knee and extreme designs"))
     return figs
+
+
+def _static_figures_started(run: Run, hv, picks):
+    """Start :func:`_static_figures`; returns a function that waits for its list.
+
+    The PNGs are drawn in a forked child process while this one builds the interactive
+    figures and tables (about 1.5 s of the report's 3.5 s on 2 cores), where forking is
+    safe: on Linux, from a process without other threads. Elsewhere they are drawn here and
+    then. An error of the child is raised here.
+    """
+    ctx = None
+    if sys.platform == "linux" and threading.active_count() == 1:
+        ctx = multiprocessing.get_context("fork")
+    if ctx is None:
+        figs = _static_figures(run, hv, picks)
+        return lambda: figs
+    recv, send = ctx.Pipe(duplex=False)
+    child = ctx.Process(target=_draw_static_figures, args=(send, run, hv, picks), daemon=True)
+    child.start()
+    send.close()
+
+    def join() -> list[tuple[Path, str]]:
+        try:
+            got = recv.recv()
+        except EOFError:
+            got = None
+        child.join()
+        if isinstance(got, BaseException):
+            raise got
+        if got is None:
+            raise RuntimeError(f"report: the process drawing the PNGs ended with exit code "
+                               f"{child.exitcode} and no figures")
+        return got
+
+    return join
+
+
+def _draw_static_figures(send, run: Run, hv, picks) -> None:
+    """The forked child of :func:`_static_figures_started`: the PNGs, or the error."""
+    try:
+        send.send(_static_figures(run, hv, picks))
+    except BaseException as exc:  # noqa: BLE001 - handed to the parent, which raises it
+        send.send(exc)
+    finally:
+        send.close()
 
 
 def _designs_section(run: Run, files: DesignFiles) -> str:
@@ -180,7 +228,7 @@ def build_report(run_dir: str | os.PathLike, export=()) -> Path:
     from optimizer.report.interactive import curve_designs
 
     picks = curve_designs(run)
-    pngs = _static_figures(run, hv, picks)
+    pngs = _static_figures_started(run, hv, picks)
     meta = pd.DataFrame(_meta_rows(run, hv), columns=["item", "value"])
     body = [
         f"<p class='run'>Run directory <code>{html.escape(str(run.run_dir.resolve()))}"
@@ -188,8 +236,8 @@ def build_report(run_dir: str | os.PathLike, export=()) -> Path:
         *_figures(run, hv, picks, files), _infeasibility_section(run),
         section("All columns of the base and Pareto designs", table(detail_table(run))),
         section("Run", table(meta, "meta", header=False)),
-        section("Static figures", "".join(image(p, alt) for p, alt in pngs)),
     ]
+    body.append(section("Static figures", "".join(image(p, alt) for p, alt in pngs())))
     path = run.run_dir / "report.html"
     path.write_text(page(run.title, body), encoding="utf-8")
     return path
