@@ -541,10 +541,10 @@ def _progress_bar(progress: bool, gen: int, n_gen: int, total: int):
         return None
     from tqdm.auto import tqdm
 
+    tqdm.monitor_interval = 0  # no monitor thread: the report may fork (optimizer.report)
     # shown only when stderr is a terminal (disable=None), always in a notebook
-    tty_only = "notebook" not in tqdm.__module__
     return tqdm(total=total, desc=f"gen {gen}/{n_gen}", unit="eval", leave=True, dynamic_ncols=True,
-                disable=None if tty_only else False)
+                disable=None if "notebook" not in tqdm.__module__ else False)
 
 
 def _postfix(bar, feasible_share: float, best: dict) -> None:

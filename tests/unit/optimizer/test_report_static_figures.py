@@ -47,3 +47,17 @@ def test_with_other_threads_the_pngs_are_drawn_here(monkeypatch):
     monkeypatch.setattr(report.threading, "active_count", lambda: 2)
     [(pid, _)] = report._static_figures_started("run", "hv", "picks")()
     assert pid == os.getpid()
+
+
+def test_the_progress_bar_of_a_run_starts_no_thread():
+    """tqdm's monitor thread would keep the report from forking (threads other than the
+    main one: the PNGs are drawn in-process)."""
+    import threading
+
+    from optimizer.runner import _progress_bar
+
+    before = {t.ident for t in threading.enumerate()}
+    bar = _progress_bar(True, 1, 3, 10)
+    bar.update(5)
+    bar.close()
+    assert {t.ident for t in threading.enumerate()} <= before
