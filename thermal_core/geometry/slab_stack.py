@@ -125,7 +125,25 @@ class SlabStack:
 
     def classify(self, si: np.ndarray, pts: np.ndarray):
         """Regions at points ``pts`` (N, 2) [m] of slabs ``si`` (N,): ``(prim, space,
-        elem)`` as :func:`~thermal_core.geometry.arrangement.classify` returns them."""
+        elem)`` as :func:`~thermal_core.geometry.arrangement.classify` returns them.
+
+        One compiled loop over the points
+        (:func:`~thermal_core.geometry.compiled.classify_kernel`), the same values as
+        :meth:`classify_numpy`."""
+        from thermal_core.geometry.compiled import classify_kernel
+
+        pts = np.asarray(pts, dtype=float)
+        return classify_kernel(
+            np.ascontiguousarray(self.centers[:, 0]), np.ascontiguousarray(self.centers[:, 1]),
+            np.ascontiguousarray(pts[:, 0]), np.ascontiguousarray(pts[:, 1]),
+            np.ascontiguousarray(si, dtype=np.int64), self.present, self.rc, self.ro,
+            self.w_oil, self.w_seg, self.oil_id, self.seg_id, self.iv_group, self.iv_lo,
+            self.iv_hi, self.iv_id, self.iv_count, self.cbox_k, self.cbox, self.obox_k,
+            self.obox)
+
+    def classify_numpy(self, si: np.ndarray, pts: np.ndarray):
+        """:meth:`classify` with ``(G, N)`` array expressions (the reference of the
+        compiled loop)."""
         c = self.centers
         n = len(si)
         dx = pts[:, 0][None, :] - c[:, 0, None]

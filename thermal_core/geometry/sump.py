@@ -125,29 +125,32 @@ def _annulus_solid(z: np.ndarray, annuli: np.ndarray) -> np.ndarray:
     return annuli[None, :, 4] * chords
 
 
-def _slab_layout(slab, centers: np.ndarray, fills: dict) -> tuple | None:
-    """Discs (G, 3), annuli (K, 5) and cavity box rectangle (or None) of a slab's free
-    width (None without a present group)."""
-    pres = np.flatnonzero(slab.present)
-    if not len(pres):
-        return None
-    discs = np.empty((len(pres), 3))
-    discs[:, :2], discs[:, 2] = centers[pres], slab.rc[pres]
-    keep = slab.present[slab.iv_group]
-    g = slab.iv_group[keep]
-    ann = np.empty((len(g), 5))
-    ann[:, :2], ann[:, 2], ann[:, 3] = centers[g], slab.iv_lo[keep], slab.iv_hi[keep]
-    ann[:, 4] = [fills[i] for i in slab.iv_id[keep].astype(np.int64).tolist()]
-    rect = None if slab.cbox is None else np.asarray(slab.cbox[1:], dtype=float)
-    return discs, ann, rect
-
-
-def _active(z: np.ndarray, discs: np.ndarray, rect) -> np.ndarray:
-    """Heights inside a disc or the box: elsewhere the free width is zero."""
-    on = (np.abs(z[:, None] - discs[None, :, 1]) < discs[None, :, 2]).any(axis=1)
-    if rect is not None:
-        on |= (z > rect[2]) & (z < rect[3])
-    return np.flatnonzero(on)
+def _layouts(slabs: list, centers: np.ndarray, fills: dict):
+    """The cavity discs ``(x, z, r)`` of the present groups, the element annuli ``(x, z,
+    r_in, r_out, fill)`` of the present groups' intervals and the cavity box ``(x0, x1, z0,
+    z1)`` of every slab with a present group (:func:`free_width`'s arguments), stacked for
+    :func:`~thermal_core.geometry.compiled.free_width_kernel`: ``(slab indices, disc
+    offsets, discs (D, 3), annulus offsets, annuli (A, 5), boxes (S, 4))`` (NaN rows: no
+    box)."""
+    cx, cz = centers[:, 0].tolist(), centers[:, 1].tolist()
+    live, discs, ann, boxes, nd, na = [], [], [], [], [0], [0]
+    for i, s in enumerate(slabs):
+        present = s.present.tolist()
+        pres = [g for g, p in enumerate(present) if p]
+        if not pres:
+            continue
+        rc = s.rc.tolist()
+        discs += [(cx[g], cz[g], rc[g]) for g in pres]
+        ann += [(cx[g], cz[g], lo, hi, fills[int(k)]) for g, lo, hi, k in zip(
+            s.iv_group.astype(np.int64).tolist(), s.iv_lo.tolist(), s.iv_hi.tolist(),
+            s.iv_id.tolist(), strict=True) if present[g]]
+        boxes.append((np.nan,) * 4 if s.cbox is None else tuple(s.cbox[1:]))
+        live.append(i)
+        nd.append(len(discs))
+        na.append(len(ann))
+    return (live, np.array(nd, dtype=np.int64), np.array(discs, dtype=float).reshape(-1, 3),
+            np.array(na, dtype=np.int64), np.array(ann, dtype=float).reshape(-1, 5),
+            np.array(boxes, dtype=float).reshape(-1, 4))
 
 
 def free_widths(z: np.ndarray, slabs: list, centers: np.ndarray,
@@ -155,45 +158,21 @@ def free_widths(z: np.ndarray, slabs: list, centers: np.ndarray,
     """:func:`free_width` at heights ``z`` (N,) of every slab with a present group, by slab
     index [m].
 
-    Each distinct sub-problem is evaluated once: the union of the disc and box chords per
-    distinct set of discs and box, and only at the heights inside a disc or the box (the
-    width is zero elsewhere); the solid width of every distinct element annulus at all
-    heights. Each slab's width is then its union minus the row sums of its annuli's solid
-    widths, the same operations on the same numbers as :func:`free_width` of the slab
-    alone."""
-    z = np.asarray(z, dtype=float)
-    layouts: dict[tuple, tuple] = {}
-    slab_layout: dict[int, tuple] = {}
-    for i, s in enumerate(slabs):
-        lay = _slab_layout(s, centers, fills)
-        if lay is None:
-            continue
-        key = tuple((a.shape, a.tobytes()) if a is not None else None for a in lay)
-        layouts.setdefault(key, lay)
-        slab_layout[i] = key
-    unions: dict[tuple, tuple] = {}  # (discs, box) -> (heights, union there)
-    ann_col: dict[bytes, int] = {}   # annulus -> column of ``ann_rows``
-    ann_rows = []
-    for key, (discs, ann, rect) in layouts.items():
-        dkey = (key[0], key[2])
-        if dkey not in unions:
-            rows = _active(z, discs, rect)
-            box = None if rect is None else (0, *rect)
-            unions[dkey] = rows, _disc_union(z[rows], discs, box)
-        for a in ann:
-            ann_col.setdefault(a.tobytes(), len(ann_rows))
-            if len(ann_col) > len(ann_rows):
-                ann_rows.append(a)
-    solid = _annulus_solid(z, np.array(ann_rows).reshape(-1, 5))
-    width = {}
-    for key, (_, ann, _) in layouts.items():
-        rows, w = unions[(key[0], key[2])]
-        if len(ann):
-            cols = [ann_col[a.tobytes()] for a in ann]
-            w = w - np.ascontiguousarray(solid[np.ix_(rows, cols)]).sum(axis=1)
-        width[key] = np.zeros(len(z))
-        width[key][rows] = np.maximum(w, 0.0)
-    return {i: width[k] for i, k in slab_layout.items()}
+    One compiled loop over the slabs and heights
+    (:func:`~thermal_core.geometry.compiled.free_width_kernel`), the same operations on the
+    same numbers as :func:`free_width` of each slab alone; at a height where two chords of a
+    slab start at the same point (whose order ``np.argsort`` leaves open) the width is
+    :func:`free_width`'s."""
+    from thermal_core.geometry.compiled import free_width_kernel
+
+    z = np.ascontiguousarray(z, dtype=float)
+    live, nd, discs, na, ann, boxes = _layouts(slabs, np.asarray(centers, dtype=float), fills)
+    width, tie = free_width_kernel(z, nd, discs, na, ann, boxes)
+    for t in np.flatnonzero(tie.any(axis=1)).tolist():
+        rows = np.flatnonzero(tie[t])
+        box = None if np.isnan(boxes[t, 0]) else (0, *boxes[t])
+        width[t, rows] = free_width(z[rows], discs[nd[t]:nd[t + 1]], ann[na[t]:na[t + 1]], box)
+    return {i: width[t] for t, i in enumerate(live)}
 
 
 def _level_grid(slabs, centers: np.ndarray) -> tuple[float, float, np.ndarray]:

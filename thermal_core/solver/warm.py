@@ -16,7 +16,9 @@ loss model's load passes (:func:`thermal_core.losses.kernels.warm_loss_kernels`)
 The problem has the argument types of every simulation (float64 C-contiguous rows, int64
 index arrays), so the kernel is not compiled again for a real network. The conductance
 kernels of :mod:`thermal_core.network.compiled` are loaded in the same call
-(:func:`~thermal_core.network.compiled.warm_conductance_kernels`).
+(:func:`~thermal_core.network.compiled.warm_conductance_kernels`), and the geometry's
+classification and free-width kernels that every model build runs
+(:func:`~thermal_core.geometry.compiled.warm_geometry_kernels`).
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ def warm_kernels() -> dict:
     ``cache_misses`` > 0 means the machine code was compiled (and written to the cache)
     in this call; 0 with ``cache_hits`` > 0 means it was loaded from the cache.
     """
+    from thermal_core.geometry.compiled import warm_geometry_kernels
     from thermal_core.losses.kernels import warm_loss_kernels
     from thermal_core.network.compiled import warm_conductance_kernels
     from thermal_core.solver.kernels import _transient_kernel
@@ -51,15 +54,17 @@ def warm_kernels() -> dict:
         solve_transient(pb, method=method)
     loss_kernels = warm_loss_kernels()  # the loss model's load passes
     network = warm_conductance_kernels()  # conductances, mist and capacity flows
+    geometry = warm_geometry_kernels()  # classification and free widths of a model build
     stats = [k.stats for k in (_transient_kernel, *loss_kernels)]
     return {"seconds": time.perf_counter() - t0,
             "cache_hits": int(sum(sum(s.cache_hits.values()) for s in stats))
-            + network["cache_hits"],
+            + network["cache_hits"] + geometry["cache_hits"],
             "cache_misses": int(sum(sum(s.cache_misses.values()) for s in stats))
-            + network["cache_misses"]}
+            + network["cache_misses"] + geometry["cache_misses"]}
 
 
 if __name__ == "__main__":
     r = warm_kernels()
     how = "compiled and cached" if r["cache_misses"] else "loaded from the cache"
-    print(f"gearheat: solver, loss and conductance kernels {how} in {r['seconds']:.1f} s")
+    print(f"gearheat: solver, loss, conductance and geometry kernels {how} in "
+          f"{r['seconds']:.1f} s")
