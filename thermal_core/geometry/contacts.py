@@ -446,16 +446,14 @@ def contacts_by_node(table: pd.DataFrame, columns=None) -> dict[str, list[dict]]
     """
     out: dict[str, list[dict]] = {}
     cols = list(table.columns) if columns is None else list(columns)
-    side = {f"{k}_{s}": table[f"{k}_{s}"].tolist() for k in ("node", "kind", "role", "body")
+    keys = (*cols, "other", "other_kind", "other_role", "other_body")
+    side = {s: [table[f"{k}_{s}"].tolist() for k in ("node", "kind", "role", "body")]
             for s in "ab"}
-    ends = [(me, [side[f"node_{me}"], side[f"node_{you}"], side[f"kind_{you}"],
-                  side[f"role_{you}"], side[f"body_{you}"]]) for me, you in (("a", "b"),
-                                                                              ("b", "a"))]
     data = [table[c].tolist() for c in cols]
-    for i, vals in enumerate(zip(*data, strict=True) if data else ((),) * len(table)):
-        r = dict(zip(cols, vals, strict=True))
-        for _, (me, you, kind, role, body) in ends:
-            d = dict(r, other=you[i], other_kind=kind[i], other_role=role[i],
-                     other_body=body[i])
-            out.setdefault(me[i], []).append(d)
+    seen_from_a = zip(*data, *side["b"], strict=True)  # the row and the b side
+    seen_from_b = zip(*data, *side["a"], strict=True)
+    for me_a, me_b, va, vb in zip(side["a"][0], side["b"][0], seen_from_a, seen_from_b,
+                                  strict=True):
+        out.setdefault(me_a, []).append(dict(zip(keys, va, strict=True)))
+        out.setdefault(me_b, []).append(dict(zip(keys, vb, strict=True)))
     return out

@@ -178,10 +178,13 @@ def free_widths(z: np.ndarray, slabs: list, centers: np.ndarray,
 def _level_grid(slabs, centers: np.ndarray) -> tuple[float, float, np.ndarray]:
     """Lowest and highest point of the cavity and the heights of the level table [m]."""
     zlo, zhi = np.inf, -np.inf
+    cz = centers[:, 1].tolist()
     for s in slabs:
-        for gi in np.flatnonzero(s.present):
-            zlo = min(zlo, centers[gi, 1] - s.rc[gi])
-            zhi = max(zhi, centers[gi, 1] + s.rc[gi])
+        rc = s.rc.tolist()
+        for gi, p in enumerate(s.present.tolist()):
+            if p:
+                zlo = min(zlo, cz[gi] - rc[gi])
+                zhi = max(zhi, cz[gi] + rc[gi])
         if s.cbox is not None:
             zlo = min(zlo, s.cbox[3])
     return float(zlo), float(zhi), np.linspace(zlo, zhi, tol.level_samples)
