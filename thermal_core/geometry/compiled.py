@@ -210,7 +210,11 @@ def free_width_kernel(z, slab_disc, discs, slab_ann, ann, boxes):  # pragma: no 
             if k1 > k0:
                 for k in range(k0, k1):
                     dze = zi - ann[k, 1]
-                    outer = 2.0 * math.sqrt(npmax(ann[k, 3] * ann[k, 3] - dze * dze, 0.0))
+                    q_out = ann[k, 3] * ann[k, 3] - dze * dze
+                    if q_out <= 0.0 and 0.0 <= ann[k, 2] <= ann[k, 3] and 0.0 <= ann[k, 4] < np.inf:
+                        solid[k - k0] = 0.0  # both chords 0: fill * (0 - 0), as below
+                        continue
+                    outer = 2.0 * math.sqrt(npmax(q_out, 0.0))
                     inner = 2.0 * math.sqrt(npmax(ann[k, 2] * ann[k, 2] - dze * dze, 0.0))
                     solid[k - k0] = ann[k, 4] * (outer - inner)
                 w = w - pairwise_sum(solid, k1 - k0)

@@ -158,21 +158,43 @@ def free_widths(z: np.ndarray, slabs: list, centers: np.ndarray,
     """:func:`free_width` at heights ``z`` (N,) of every slab with a present group, by slab
     index [m].
 
-    One compiled loop over the slabs and heights
-    (:func:`~thermal_core.geometry.compiled.free_width_kernel`), the same operations on the
-    same numbers as :func:`free_width` of each slab alone; at a height where two chords of a
-    slab start at the same point (whose order ``np.argsort`` leaves open) the width is
-    :func:`free_width`'s."""
+    One compiled loop over the distinct slab layouts (equal discs, annuli and box: the same
+    widths) and the heights (:func:`~thermal_core.geometry.compiled.free_width_kernel`),
+    the same operations on the same numbers as :func:`free_width` of each slab alone; at a
+    height where two chords of a slab start at the same point (whose order ``np.argsort``
+    leaves open) the width is :func:`free_width`'s."""
     from thermal_core.geometry.compiled import free_width_kernel
 
     z = np.ascontiguousarray(z, dtype=float)
-    live, nd, discs, na, ann, boxes = _layouts(slabs, np.asarray(centers, dtype=float), fills)
+    live, *lay = _layouts(slabs, np.asarray(centers, dtype=float), fills)
+    unique_of, (nd, discs, na, ann, boxes) = _distinct_layouts(*lay)
     width, tie = free_width_kernel(z, nd, discs, na, ann, boxes)
     for t in np.flatnonzero(tie.any(axis=1)).tolist():
         rows = np.flatnonzero(tie[t])
         box = None if np.isnan(boxes[t, 0]) else (0, *boxes[t])
         width[t, rows] = free_width(z[rows], discs[nd[t]:nd[t + 1]], ann[na[t]:na[t + 1]], box)
-    return {i: width[t] for t, i in enumerate(live)}
+    return {i: width[u] for i, u in zip(live, unique_of, strict=True)}
+
+
+def _distinct_layouts(nd, discs, na, ann, boxes):
+    """The distinct slab layouts of :func:`_layouts` (equal bytes of discs, annuli and box:
+    the same widths), stacked the same way, and the distinct layout of every slab."""
+    first: dict[tuple, int] = {}
+    unique_of, reps = [], []
+    for t in range(len(boxes)):
+        key = (discs[nd[t]:nd[t + 1]].tobytes(), ann[na[t]:na[t + 1]].tobytes(),
+               boxes[t].tobytes())
+        if key not in first:
+            first[key] = len(reps)
+            reps.append(t)
+        unique_of.append(first[key])
+    di = [np.arange(nd[t], nd[t + 1]) for t in reps]
+    ai = [np.arange(na[t], na[t + 1]) for t in reps]
+    cat = (np.concatenate(di) if di else np.zeros(0, dtype=np.int64),
+           np.concatenate(ai) if ai else np.zeros(0, dtype=np.int64))
+    offsets = [np.concatenate([[0], np.cumsum([len(i) for i in ix])]).astype(np.int64)
+               for ix in (di, ai)]
+    return unique_of, (offsets[0], discs[cat[0]], offsets[1], ann[cat[1]], boxes[reps])
 
 
 def _level_grid(slabs, centers: np.ndarray) -> tuple[float, float, np.ndarray]:
