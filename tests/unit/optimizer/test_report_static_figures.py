@@ -17,7 +17,14 @@ def _figures_with_pid(run, hv, picks):
     return [(os.getpid(), f"{run}/{hv}/{picks}")]
 
 
-def test_the_pngs_are_drawn_in_another_process_and_handed_back(monkeypatch):
+@pytest.fixture
+def single_threaded(monkeypatch):
+    """The fork path as a run's CLI process takes it (no other thread): an earlier test of
+    this process may have left a thread, which would make the report draw in-process."""
+    monkeypatch.setattr(report.threading, "active_count", lambda: 1)
+
+
+def test_the_pngs_are_drawn_in_another_process_and_handed_back(monkeypatch, single_threaded):
     monkeypatch.setattr(report, "_static_figures", _figures_with_pid)
     join = report._static_figures_started("run", "hv", "picks")
     [(pid, args)] = join()
@@ -25,7 +32,7 @@ def test_the_pngs_are_drawn_in_another_process_and_handed_back(monkeypatch):
     assert args == "run/hv/picks"
 
 
-def test_an_error_of_the_child_is_raised_in_the_parent(monkeypatch):
+def test_an_error_of_the_child_is_raised_in_the_parent(monkeypatch, single_threaded):
     def fail(run, hv, picks):
         raise InputError("figure = 'x': cannot be drawn")
 
@@ -35,7 +42,7 @@ def test_an_error_of_the_child_is_raised_in_the_parent(monkeypatch):
         join()
 
 
-def test_a_child_that_dies_is_an_error_not_an_empty_list(monkeypatch):
+def test_a_child_that_dies_is_an_error_not_an_empty_list(monkeypatch, single_threaded):
     monkeypatch.setattr(report, "_static_figures", lambda run, hv, picks: os._exit(3))
     join = report._static_figures_started("run", "hv", "picks")
     with pytest.raises(RuntimeError, match="exit code 3"):
