@@ -47,13 +47,13 @@ optimizer records it as a failed (infeasible) evaluation.
 
 from __future__ import annotations
 
-import copy
 import math
 from dataclasses import dataclass
 
 from optimizer.spec import Variable
 from thermal_core import gear_geometry as gg
 from thermal_core.config import GearboxConfig
+from thermal_core.config_inherit import copy_tree
 from thermal_core.config_loader import parse_config
 from thermal_core.gearbox import Gearbox, build_gearbox
 
@@ -219,7 +219,7 @@ def design_to_config(space: DesignSpace, design: dict) -> Gearbox:
     ``design_to_config(space, space.base_design())`` is the base configuration (but for
     its name); a changed stage gets zero profile shifts and the zero-shift centre distance.
     """
-    raw = copy.deepcopy(space.base.raw)
+    raw = copy_tree(space.base.raw)
     gears = {g["name"]: g for g in raw["gears"]}
     changed_gears: set[str] = set()
     layout_kept = True

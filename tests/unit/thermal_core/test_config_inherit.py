@@ -80,3 +80,32 @@ def test_cli_exit_2_with_one_line(tmp_path, capsys):
     assert main(["show", str(p)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "inherit.drop" in err[0] and "gearbox" in err[0]
+
+
+def _containers(tree):
+    """Every dict and list of a tree, depth first."""
+    out = [tree] if isinstance(tree, (dict, list)) else []
+    for v in tree.values() if isinstance(tree, dict) else tree if isinstance(tree, list) else ():
+        out += _containers(v)
+    return out
+
+
+@pytest.mark.parametrize("name", ["vw_id3", "vw_id3_drive_unit", "vw_id3_contour"])
+def test_copy_tree_equals_deepcopy_and_shares_nothing_mutable(name):
+    import copy
+    import datetime
+
+    from thermal_core.config_inherit import copy_tree
+
+    raw = load_config(name).raw
+    raw = {**raw, "extra": [(1, [2]), datetime.date(2024, 1, 2), None, -0.0, {"z": []}]}
+    deep, fast = copy.deepcopy(raw), copy_tree(raw)
+    assert fast == deep == raw
+    assert repr(fast) == repr(deep)  # same key order, same -0.0
+    mine = {id(c) for c in _containers(fast)}
+    assert mine.isdisjoint(id(c) for c in _containers(raw))
+    assert len(mine) == len(_containers(fast))
+    assert fast["extra"][0] is not raw["extra"][0] and fast["extra"][0][1] is not raw["extra"][0][1]
+    fast["gears"][0]["teeth"] = -1
+    fast["extra"][4]["z"].append(1)
+    assert raw == deep
