@@ -9,6 +9,8 @@ ISO 21771:2007, Gears - Cylindrical involute gears and gear pairs - Concepts and
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from thermal_core.errors import InputError
@@ -25,6 +27,25 @@ _SERIES_LIMIT = 0.1
 _TAN_SERIES = np.array(
     [1 / 3, 2 / 15, 17 / 315, 62 / 2835, 1382 / 155925, 21844 / 6081075, 929569 / 638512875]
 )
+# The same coefficients, highest order first, as Python floats (the scalar Horner loop).
+_TAN_SERIES_HORNER = tuple(float(c) for c in _TAN_SERIES[::-1])
+#: Scalar types that take the scalar paths (the same operations on one float64, no arrays).
+_SCALARS = (float, np.float64)
+
+
+def _involute_scalar(a: float) -> float:
+    """:func:`involute` of one float: the same operations in the same order, so the same bits.
+
+    ``np.polyval`` is Horner's scheme from ``y = 0`` (``y = y * x + p``); the loop below
+    starts at the first coefficient (``0 * x + p[0]`` is ``p[0]``) and goes on alike.
+    """
+    if abs(a) < _SERIES_LIMIT:
+        a2 = a * a
+        y = _TAN_SERIES_HORNER[0]
+        for p in _TAN_SERIES_HORNER[1:]:
+            y = y * a2 + p
+        return a * a2 * y
+    return float(np.tan(a)) - a
 
 
 def involute(alpha):
@@ -47,6 +68,8 @@ def involute(alpha):
     >>> round(float(involute(np.radians(20.0))), 6)
     0.014904
     """
+    if type(alpha) in _SCALARS:
+        return np.asarray(_involute_scalar(float(alpha)))
     alpha = np.asarray(alpha, dtype=float)
     small = np.abs(alpha) < _SERIES_LIMIT
     a2 = alpha * alpha
@@ -77,6 +100,8 @@ def inverse_involute(inv):
     InputError
         If ``inv`` is negative or not finite.
     """
+    if type(inv) in _SCALARS:
+        return _inverse_involute_scalar(float(inv))
     c = np.asarray(inv, dtype=float)
     if not np.all(np.isfinite(c)) or np.any(c < 0.0):
         raise InputError(f"inv = {c.tolist()!r}: must be finite and >= 0 [rad]")
@@ -90,3 +115,18 @@ def inverse_involute(inv):
         if np.all(np.abs(step) <= 1e-15 * (1.0 + np.abs(a))):
             break
     return a
+
+
+def _inverse_involute_scalar(c: float) -> np.float64:
+    """:func:`inverse_involute` of one float, step for step as the array version (same bits)."""
+    if not math.isfinite(c) or c < 0.0:
+        raise InputError(f"inv = {c!r}: must be finite and >= 0 [rad]")
+    a = float(np.minimum(np.cbrt(3.0 * c), np.arctan(c + 0.5 * np.pi)))
+    for _ in range(_NEWTON_MAX_ITER):
+        t = float(np.tan(a))
+        slope = t * t
+        step = (_involute_scalar(a) - c) / slope if slope > 0.0 else 0.0
+        a = a - step
+        if abs(step) <= 1e-15 * (1.0 + abs(a)):
+            break
+    return np.float64(a)

@@ -313,3 +313,31 @@ def test_bad_input_raises_config_error(kw, key):
         pair_geometry(**args)
     assert err.value.key == key
     assert str(err.value).startswith(f"{key} = ")
+
+
+def _bits(v) -> bytes:
+    return np.asarray(v, dtype=float).tobytes()
+
+
+def test_scalar_involute_paths_give_the_bits_of_the_array_paths():
+    """A float (or np.float64) takes the scalar paths; a 0-d array the array ones."""
+    rng = np.random.default_rng(3)
+    alphas = [0.0, -0.0, 1e-300, 1e-8, 0.05, 0.0999999999, 0.1, 0.1000000001, 0.35, 0.6,
+              1.2, 1.5, math.radians(20.0), *rng.uniform(0.0, 1.5, 400),
+              *rng.uniform(0.0, 0.1, 200), *(-rng.uniform(0.0, 0.1, 50))]
+    for a in alphas:
+        for x in (float(a), np.float64(a)):
+            fast, ref = involute(x), involute(np.asarray(a))
+            assert type(fast) is type(ref) and _bits(fast) == _bits(ref), a
+    invs = [0.0, -0.0, 1e-300, 1e-12, 1e-6, 0.0149, 0.02, 0.5, 3.0, 50.0,
+            *rng.uniform(0.0, 0.1, 400), *(10.0 ** rng.uniform(-12, 2, 200))]
+    for c in invs:
+        for x in (float(c), np.float64(c)):
+            fast, ref = inverse_involute(x), inverse_involute(np.asarray(c))
+            assert type(fast) is type(ref) and _bits(fast) == _bits(ref), c
+    for bad in (-1e-3, math.inf, math.nan):
+        with pytest.raises(InputError) as fast:
+            inverse_involute(bad)
+        with pytest.raises(InputError) as ref:
+            inverse_involute(np.asarray(bad))
+        assert str(fast.value) == str(ref.value)
