@@ -240,29 +240,31 @@ def _path(cfg: GearboxConfig, e) -> str:
 
 
 def _check_names_and_seats(cfg: GearboxConfig) -> dict[str, list]:
-    seen: dict[str, str] = {}
+    """Unique names, known shafts, elements on their seats, no overlaps; the elements per
+    shaft (by y). An error's key path (:func:`_path`) is only looked up when it is raised."""
+    seen: dict[str, object] = {}  # name -> the first element of that name
     for e in (*cfg.shafts, *cfg.gears, *cfg.bearings, *cfg.seals):
         if e.name in seen:
-            raise ConfigError(f"{_path(cfg, e)}.name", e.name, f"already used by {seen[e.name]}")
-        seen[e.name] = _path(cfg, e)
+            raise ConfigError(f"{_path(cfg, e)}.name", e.name,
+                              f"already used by {_path(cfg, seen[e.name])}")
+        seen[e.name] = e
     shafts = {s.name: s for s in cfg.shafts}
     on_shaft: dict[str, list] = {s.name: [] for s in cfg.shafts}
     for e in (*cfg.gears, *cfg.bearings, *cfg.seals):
-        p = _path(cfg, e)
         if e.shaft not in shafts:
-            raise ConfigError(f"{p}.shaft", e.shaft,
+            raise ConfigError(f"{_path(cfg, e)}.shaft", e.shaft,
                               "unknown shaft (known: " + ", ".join(shafts) + ")")
         s = shafts[e.shaft]
         seat = s.diameter_at(e.y, e.y_end)
         if seat is None:
-            raise ConfigError(f"{p}.y_mm", round(e.y * 1e3, 6),
+            raise ConfigError(f"{_path(cfg, e)}.y_mm", round(e.y * 1e3, 6),
                               f"element spans y = {e.y*1e3:g}..{e.y_end*1e3:g} mm, off shaft "
                               f"'{s.name}' (y = {s.y*1e3:g}..{s.y_end*1e3:g} mm)")
         if isinstance(e, BearingConfig) and abs(e.d - seat) > SEAT_TOL_M:
-            raise ConfigError(f"{p}.d_mm", e.d * 1e3,
+            raise ConfigError(f"{_path(cfg, e)}.d_mm", e.d * 1e3,
                               f"bearing bore must equal the shaft seat diameter {seat*1e3:g} mm")
         if isinstance(e, SealConfig) and abs(e.diameter - seat) > SEAT_TOL_M:
-            raise ConfigError(f"{p}.diameter_mm", e.diameter * 1e3,
+            raise ConfigError(f"{_path(cfg, e)}.diameter_mm", e.diameter * 1e3,
                               f"seal diameter must equal the shaft seat diameter {seat*1e3:g} mm")
         on_shaft[e.shaft].append(e)
     for name, elems in on_shaft.items():

@@ -23,6 +23,7 @@ from thermal_core.gear_strength.materials import (
     RHO_F_STAR_DEFAULT,
     LoadFactors,
 )
+from thermal_core.scalar_cache import scalar_cache
 
 __all__ = [
     "tooth_form_factors_din3990",
@@ -34,6 +35,7 @@ __all__ = [
 ]
 
 
+@scalar_cache(maxsize=1024)
 def tooth_form_factors_din3990(
     z_n, x, alpha_n, ha_star=1.0, k=0.0, hf_star=1.25, rho_f_star=RHO_F_STAR_DEFAULT
 ):
@@ -81,6 +83,9 @@ def tooth_form_factors_din3990(
     -----
     External gears, tool without protuberance. Y_Sa is valid for 1 <= q_s < 8.
     Typical values: Y_Fa Y_Sa = 4.0 ... 4.6 for z_n > 17 without undercut.
+    A call with scalar arguments only is cached by their exact values (up to 1024 of them,
+    :func:`~thermal_core.scalar_cache.scalar_cache`): a gear of a stage has the same
+    factors in every design that keeps its teeth, and the function is pure.
     """
     z_n = np.asarray(z_n, dtype=float)
     x = np.asarray(x, dtype=float)
