@@ -1,13 +1,26 @@
 """Element functions shared by the numba kernels: numpy's ``maximum`` and ``minimum`` of
 two floats, so that a compiled loop clips exactly as the numpy reference it replaces
-(NaN propagates; :mod:`thermal_core.network.compiled`, :mod:`thermal_core.losses.kernels`).
+(NaN propagates; :mod:`thermal_core.network.compiled`, :mod:`thermal_core.losses.kernels`);
+and :func:`kernel_array`, the one argument type of their float arrays.
 """
 
 from __future__ import annotations
 
+import numpy as np
 from numba import njit
 
-__all__ = ["npmax", "npmin"]
+__all__ = ["npmax", "npmin", "kernel_array"]
+
+
+def kernel_array(a) -> np.ndarray:
+    """``a`` as a C-contiguous, writable float64 array (copied only where it is not one).
+
+    numba compiles a kernel once per argument type, and a read-only array (a view made by
+    ``np.broadcast_to``, a :class:`~thermal_core.cycles.DriveCycle`'s samples) is another
+    type than a writable one: the kernels compiled ahead (:mod:`thermal_core.solver.warm`)
+    would be compiled again in the first run. The values are the same.
+    """
+    return np.require(a, dtype=np.float64, requirements=("C_CONTIGUOUS", "WRITEABLE"))
 
 
 @njit(cache=True, inline="always", error_model="numpy")

@@ -176,9 +176,10 @@ def _compiled_coefficient(omega, R_p, b, m, h, V0, nu, g):
             and arrays[6].ndim == 0 and np.ndim(g) == 0
             and all(x.dtype.kind == "f" for x in arrays[:6])):
         return None
+    from thermal_core.compiled_math import kernel_array
     from thermal_core.losses.kernels import churning_coefficient_kernel
 
-    w, hh, nn, R_p, b, m = (np.ascontiguousarray(x, dtype=float) for x in arrays[:6])
+    w, hh, nn, R_p, b, m = (kernel_array(x) for x in arrays[:6])
     D = 2.0 * R_p  # the per-gear factors as the numpy function forms them
     VD = np.asarray(V0, dtype=float) / D**3
     bD = b / D

@@ -78,6 +78,7 @@ from functools import cached_property
 
 import numpy as np
 
+from thermal_core.compiled_math import kernel_array
 from thermal_core.correlations.bearing_conductance import (
     OMEGA_MIN_SCHAEFER,
 )
@@ -241,8 +242,9 @@ def evaluate_conductances(lt: LinkTable, st: ConductanceState) -> np.ndarray:
 
 
 def _c(a) -> np.ndarray:
-    """A C-contiguous float64 array (the argument type of the compiled kernels)."""
-    return np.ascontiguousarray(a, dtype=np.float64)
+    """A C-contiguous, writable float64 array (the argument type of the compiled kernels,
+    :func:`thermal_core.compiled_math.kernel_array`)."""
+    return kernel_array(a)
 
 
 CT = ConnectionType
