@@ -5,10 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+# the reference of free_widths: free_width of one slab on its own
+from test_geometry_spaces import _width_alone  # pytest puts this folder on sys.path
+
 from thermal_core.geometry.arrangement import Slab
 from thermal_core.geometry.compiled import PAIRWISE_BLOCK, pairwise_sum, warm_geometry_kernels
 from thermal_core.geometry.slab_stack import SlabStack
-from thermal_core.geometry.sump import free_width, free_widths
+from thermal_core.geometry.sump import free_widths
 
 CENTERS = np.array([[0.0, 0.0], [0.09, 0.01], [0.05, 0.1]])
 
@@ -51,14 +54,6 @@ def test_classify_kernel_equals_the_numpy_classification(seed):
         assert np.array_equal(a, b)
 
 
-def _alone(z, s, centers, fills):
-    pres = np.flatnonzero(s.present)
-    keep = s.present[s.iv_group]
-    ann = np.column_stack([centers[s.iv_group[keep]], s.iv_lo[keep], s.iv_hi[keep],
-                           [fills[int(e)] for e in s.iv_id[keep]]]).reshape(-1, 5)
-    return free_width(z, np.column_stack([centers[pres], s.rc[pres]]), ann, s.cbox)
-
-
 def test_free_width_kernel_with_equal_chord_starts_and_many_annuli():
     """Two discs on one vertical whose chords start at the same x at the height between
     them, a box edge on a chord start, and a slab of more annuli than one pairwise block:
@@ -82,7 +77,7 @@ def test_free_width_kernel_with_equal_chord_starts_and_many_annuli():
     z = np.concatenate([[0.0, 0.0], np.linspace(-0.08, 0.07, 151)])
     widths = free_widths(z, slabs, centers, fills)
     for i, w in widths.items():
-        assert np.array_equal(w, _alone(z, slabs[i], centers, fills)), i
+        assert np.array_equal(w, _width_alone(z, slabs[i], centers, fills)), i
     assert widths[0][0] > 0.0
 
 
