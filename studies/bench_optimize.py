@@ -59,11 +59,13 @@ def _timed_evaluations(spec, k: int) -> float:
     return time.perf_counter() - t0
 
 
-def machine_ceiling(spec, k: int) -> float:
+def machine_ceiling(spec, k: int, repeats: int = 1) -> float:
     """Evaluations per second of two independent processes side by side over one alone:
     what two workers can reach on this machine at best (shared cores, caches and memory
     bandwidth), without the optimiser's own costs. Each process runs ``k`` evaluations of
-    the base design with one BLAS thread."""
+    the base design with one BLAS thread; one process alone and the pair take turns
+    ``repeats`` times and the best time of each process is taken (one slow reading of the
+    single process alone would otherwise put the ratio above 2 on a shared machine)."""
     import multiprocessing
 
     from optimizer.worker_env import single_thread_workers
@@ -71,10 +73,12 @@ def machine_ceiling(spec, k: int) -> float:
     single_thread_workers()
     ctx = multiprocessing.get_context(  # the run's forkserver, if any: preloaded
         "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn")
-    with ctx.Pool(1) as one:
-        t1 = one.apply(_timed_evaluations, (spec, k))
-    with ctx.Pool(2) as two:
-        ts = two.starmap(_timed_evaluations, [(spec, k), (spec, k)])
+    t1, ts = float("inf"), [float("inf")] * 2
+    with ctx.Pool(1) as one, ctx.Pool(2) as two:
+        for _ in range(repeats):
+            t1 = min(t1, one.apply(_timed_evaluations, (spec, k)))
+            pair = two.starmap(_timed_evaluations, [(spec, k), (spec, k)])
+            ts = [min(a, b) for a, b in zip(ts, pair, strict=True)]
     return sum(k / t for t in ts) / (k / t1)
 
 
@@ -183,9 +187,10 @@ def main(argv=None) -> int:
                        f"{r['evaluations']} evaluations in {r['wall_s']:.1f} s = "
                        f"{r['per_s']:.2f} /s" + _mem(r) for r in rows)
           + f" | 2 workers / 1 worker = {two['per_s'] / one['per_s']:.2f}x")
-    k = 1 if a.quick else 10
-    print(f"two independent processes, {k} base-design evaluations each, over one alone: "
-          f"{machine_ceiling(spec, k):.2f}x (the most two workers can reach here"
+    k, repeats = (1, 1) if a.quick else (10, 3)
+    print(f"two independent processes, {k} base-design evaluations each, over one alone "
+          f"(best of {repeats}): {machine_ceiling(spec, k, repeats):.2f}x (the most two "
+          "workers can reach here"
           + ("; --quick: one evaluation each, a smoke test only)" if a.quick else ")"))
     if gens > 1:
         print(f"after the first generation: 1 worker {one['steady_per_s']:.2f} /s, 2 workers "
