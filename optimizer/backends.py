@@ -35,9 +35,11 @@ Orphans
 
 from __future__ import annotations
 
+import contextlib
 import math
 import multiprocessing
 import os
+import signal
 import threading
 import time
 from collections.abc import Iterator
@@ -58,6 +60,10 @@ ENGINES = ("process", "dask")
 
 _WORKER: tuple | None = None
 
+#: The scratch directory of a forkserver started ahead by :func:`pool_started_early`,
+#: until the run's process pool takes it.
+_EARLY: PoolScratch | None = None
+
 #: Modules the forkserver imports once, so that every worker forked from it starts with
 #: them (numpy, scipy, numba and the simulation: about a second less per worker).
 FORKSERVER_PRELOAD = ("__main__", "thermal_core.simulation", "thermal_core.solver.warm")
@@ -71,6 +77,46 @@ CONNECT_TIMEOUT_S = 2.0
 
 #: How often a pool worker checks that the run's process is still alive [s].
 WATCH_INTERVAL_S = 0.5
+
+
+@contextlib.contextmanager
+def pool_started_early(workers: int | None, engine: str = "process",
+                       scheduler: str | None = None):
+    """Start the forkserver of a run's process pool now, around the run's set-up.
+
+    The forkserver imports :data:`FORKSERVER_PRELOAD` (the simulation, numba: about 1.5 s)
+    when it starts; started here, before the problem is built, it does so while the run
+    builds its problem instead of when the pool is made (``gearheat optimize``: the pool
+    was made 1.6 s after its set-up). Only for a local process pool of ``workers`` > 1 where
+    the forkserver exists; the workers' one-thread settings are made first, since every
+    worker forks from the server with its environment. The first pool made inside takes
+    the server's scratch directory (:class:`_Pool`); a server no pool took is stopped on
+    exit.
+    """
+    global _EARLY
+    if (scheduler or engine != "process" or workers is None or workers <= 1
+            or "forkserver" not in multiprocessing.get_all_start_methods()):
+        yield
+        return
+    from multiprocessing import forkserver
+
+    single_thread_workers()
+    multiprocessing.get_context("forkserver").set_forkserver_preload(list(FORKSERVER_PRELOAD))
+    scratch = PoolScratch()  # the server's socket lives in it (removed with it)
+    _EARLY = scratch
+    try:
+        forkserver.ensure_running()
+        yield
+    except BaseException:
+        if _EARLY is scratch:  # the run stopped before its pool: no wait for the preload
+            pid = getattr(getattr(forkserver, "_forkserver", None), "_forkserver_pid", None)
+            with contextlib.suppress(OSError, TypeError):
+                os.kill(pid, signal.SIGKILL)
+        raise
+    finally:
+        if _EARLY is scratch:  # no pool took it
+            _EARLY = None
+            scratch.close()
 
 
 def _alive(pid: int) -> bool:
@@ -199,7 +245,11 @@ class _Pool:
         self.ctx = multiprocessing.get_context(start_method)
         if start_method == "forkserver":  # workers fork with the simulation imported
             self.ctx.set_forkserver_preload(list(FORKSERVER_PRELOAD))
-        self.scratch = PoolScratch()  # multiprocessing's temp dir (not a pymp-* left behind)
+        global _EARLY
+        if start_method == "forkserver" and _EARLY is not None:  # its server runs already
+            self.scratch, _EARLY = _EARLY, None
+        else:
+            self.scratch = PoolScratch()  # multiprocessing's temp dir (no pymp-* left behind)
         single_thread_workers()  # one BLAS/OpenMP thread per worker (optimizer.worker_env)
         try:
             self.pool = self._new_pool()

@@ -154,10 +154,7 @@ def run_kwargs(args: argparse.Namespace) -> dict:
 
 
 def _run_optimize(args: argparse.Namespace) -> int:
-    from optimizer.backends import require_dask
-    from optimizer.gearbox.problem import gearbox_problem
-    from optimizer.report import build_report
-    from optimizer.runner import run_optimization
+    from optimizer.backends import pool_started_early, require_dask
     from thermal_core.cli._args import out_dir
     from thermal_core.cycles import load_cycle
 
@@ -172,8 +169,15 @@ def _run_optimize(args: argparse.Namespace) -> int:
     if args.out is not None:  # before any work: a directory, or not there yet
         out_dir(args.out)
     load_cycle(args.cycle)  # an unknown cycle or a bad CSV fails here, not in every design
-    spec = gearbox_problem(problem_options(args))
-    res = run_optimization(spec, **run_kwargs(args))
+    kw = run_kwargs(args)
+    # the pool's forkserver imports the simulation while the run imports and builds the rest
+    with pool_started_early(kw["workers"], kw["engine"], kw["scheduler"]):
+        from optimizer.gearbox.problem import gearbox_problem
+        from optimizer.runner import run_optimization
+
+        res = run_optimization(gearbox_problem(problem_options(args)), **kw)
+    from optimizer.report import build_report
+
     report = build_report(res.run_dir)
     print(f"{res.n_evaluations} evaluations ({res.n_failed} failed), "
           f"{len(res.pareto)} Pareto designs")
