@@ -122,15 +122,12 @@ class CycleLoad:
                              "in the configuration")
         c = self.drive_cycle()
         d = gearbox_input_demand(vehicle, motor, c, total_ratio)
-        # copies: a DriveCycle's arrays are read-only, and read-only arrays would be another
-        # argument type of the compiled kernels than the one compiled ahead
-        # (thermal_core.solver.warm)
         return LoadSteps(
             name=c.name,
-            time_s=np.array(c.time_s, dtype=float),
+            time_s=np.asarray(c.time_s, dtype=float),
             input_speed_rad_s=np.asarray(d["input_speed_rad_s"], dtype=float),
             input_torque_Nm=np.asarray(d["input_torque_Nm"], dtype=float),
-            vehicle_speed_m_s=np.array(c.step_speed_m_s, dtype=float),
+            vehicle_speed_m_s=np.asarray(c.step_speed_m_s, dtype=float),
             motor_limited=np.asarray(d["motor_limited"], dtype=bool),
         )
 

@@ -78,7 +78,7 @@ from functools import cached_property
 
 import numpy as np
 
-from thermal_core.compiled_math import kernel_array
+from thermal_core.compiled_math import kernel_array as _c  # the kernels' float arrays
 from thermal_core.correlations.bearing_conductance import (
     OMEGA_MIN_SCHAEFER,
 )
@@ -239,12 +239,6 @@ def evaluate_conductances(lt: LinkTable, st: ConductanceState) -> np.ndarray:
     for t, idx in plan.generic:
         G[:, idx] = G_KERNELS[t](lt, st, idx)
     return G
-
-
-def _c(a) -> np.ndarray:
-    """A C-contiguous, writable float64 array (the argument type of the compiled kernels,
-    :func:`thermal_core.compiled_math.kernel_array`)."""
-    return kernel_array(a)
 
 
 CT = ConnectionType

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from thermal_core.compiled_math import kernel_array
 from thermal_core.errors import InputError
 from thermal_core.inputs import MAX_SOLVE_WORK
 from thermal_core.solver.kernels import _transient_kernel
@@ -215,7 +216,7 @@ def prepare(problem: NetworkProblem, ordering: str = "auto") -> CompiledNetwork:
 
 def _rows(x: np.ndarray) -> np.ndarray:
     x = np.asarray(x, dtype=np.float64)
-    return np.ascontiguousarray(x.reshape(1, -1) if x.ndim == 1 else x)
+    return kernel_array(x.reshape(1, -1) if x.ndim == 1 else x)
 
 
 def _output_steps(steps: int, every: int) -> np.ndarray:
@@ -283,7 +284,7 @@ def _run(net: CompiledNetwork, pb: NetworkProblem, method: str, every: int,
     peak_t = np.empty(n)
     energy = np.zeros(4)
     info = np.zeros(4, dtype=np.int64)
-    T0 = np.ascontiguousarray(pb.initial_C, dtype=np.float64)
+    T0 = kernel_array(pb.initial_C)
     ever_fixed = np.any(~np.isnan(np.atleast_2d(pb.fixed_C)), axis=0)
     fixed_ids = np.flatnonzero(ever_fixed).astype(np.int64)
     ext = np.append(ever_fixed, True)  # index -1 (ambient) -> True
@@ -291,13 +292,12 @@ def _run(net: CompiledNetwork, pb: NetworkProblem, method: str, every: int,
     bf = np.flatnonzero(ext[pb.flow_to]).astype(np.int64)
     bs = np.flatnonzero(ext[pb.flow_from]).astype(np.int64)
     _transient_kernel(
-        METHODS[method].code, np.ascontiguousarray(pb.time_s),
-        np.ascontiguousarray(pb.capacity_J_per_K, dtype=np.float64), T0,
+        METHODS[method].code, kernel_array(pb.time_s), kernel_array(pb.capacity_J_per_K), T0,
         pb.link_a, pb.link_b, _rows(pb.conductance_W_per_K), pb.flow_from, pb.flow_to,
         _rows(pb.capacity_flow_W_per_K), _rows(pb.power_W), _rows(pb.power_temp_coeff_per_K),
-        _rows(pb.power_ref_C), _rows(pb.fixed_C), pb.ambient_at_points(), int(pb.substeps),
-        net._perm, net._sptr, net._sidx, net._upd, net._dgo, net._lp, net._fp, bl, bf, bs,
-        fixed_ids,
+        _rows(pb.power_ref_C), _rows(pb.fixed_C), kernel_array(pb.ambient_at_points()),
+        int(pb.substeps), net._perm, net._sptr, net._sidx, net._upd, net._dgo, net._lp, net._fp,
+        bl, bf, bs, fixed_ids,
         out_at,
         T_out, P_out, QA_out, peak, peak_t, energy, info, bool(reuse),
     )
