@@ -65,8 +65,8 @@ from thermal_core.errors import InputError
 from thermal_core.solver import make_problem, solve_transient
 from thermal_core.state import LoadState, node_powers, node_powers_stacked, operating_state
 
-__all__ = ["COUPLINGS", "WINDOW_STEPS", "PREDICTOR_METHOD", "StepTerms", "Prediction",
-           "step_terms", "step_problem", "predict_trajectory", "slice_load", "check_coupling"]
+__all__ = ["COUPLINGS", "WINDOW_STEPS", "PREDICTOR_METHOD", "StepTerms", "step_terms",
+           "step_problem", "predict_trajectory", "slice_load", "check_coupling"]
 
 #: The couplings of :func:`thermal_core.simulation.simulate` (``--coupling``), default first.
 COUPLINGS = ("step", "picard")
@@ -130,14 +130,6 @@ def step_terms(model, ld: LoadState, T_ref: np.ndarray, amb: float,
     return StepTerms(T_ref, st, P, coeff)
 
 
-@dataclasses.dataclass(frozen=True, eq=False)
-class Prediction:
-    """The ``step`` coupling's predicted trajectory."""
-
-    T_C: np.ndarray           # (steps, n) predicted temperatures at the start of every step [C]
-    solve_s: float            # time spent in the compiled solver [s]
-
-
 def step_problem(model, ld: LoadState, cap: np.ndarray, terms: StepTerms, initial_C,
                  amb: float, substeps: int):
     """The network problem of the steps of ``ld`` with ``terms``, each step split into
@@ -158,15 +150,15 @@ def step_problem(model, ld: LoadState, cap: np.ndarray, terms: StepTerms, initia
 def predict_trajectory(model, ld: LoadState, cap: np.ndarray, T_start: float, amb: float,
                        method: str = PREDICTOR_METHOD, convection: str = "model",
                        window_steps: int = WINDOW_STEPS,
-                       extrapolate: bool = True) -> Prediction:
+                       extrapolate: bool = True) -> tuple[np.ndarray, float]:
     """The predicted temperatures at the start of every step, (steps, n) [C], and the time
     spent in the compiled solver [s].
 
     Window by window, one solver step of ``method`` per load step, the window's end state
-    the next window's start. The terms of a window are evaluated at the temperatures it starts from,
-    each node's shifted along the window by its drift rate (``extrapolate``): the change of
-    its mean temperature between the last two windows over the time between their middles
-    (the first from the start temperature). The means follow the heat-up and not the
+    the next window's start. The terms of a window are evaluated at the temperatures it
+    starts from, each node's shifted along the window by its drift rate (``extrapolate``):
+    the change of its mean temperature between the last two windows over the time between
+    their middles (the first from the start temperature). The means follow the heat-up and not the
     load-driven swings of the fast nodes; each node's rate is its own, so that subsystems
     without heat exchange do not influence each other's prediction. The first window is
     :data:`FIRST_WINDOW_STEPS` long and each next one twice the last, up to
@@ -197,7 +189,7 @@ def predict_trajectory(model, ld: LoadState, cap: np.ndarray, T_start: float, am
             rate = (mean - mean_prev) / (t_mid - t_prev)
             mean_prev, t_prev = mean, t_mid
         T, a, w = sol.temperatures_C[-1], b, min(2 * w, window_steps)
-    return Prediction(pred, solve_s)
+    return pred, solve_s
 
 
 def slice_load(ld: LoadState, a: int, b: int) -> LoadState:

@@ -197,11 +197,11 @@ def _one_pass(model, ld, cap, T_start, amb, method, substeps, convection,
     ``correction_K`` of the result is the largest change the correction made to the
     prediction.
     """
-    pred = predict_trajectory(model, ld, cap, T_start, amb, convection=convection,
-                              window_steps=window_steps)
-    last = _PicardPass(T=np.vstack([pred.T_C, pred.T_C[-1:]]), solve_s=pred.solve_s)
+    pred, solve_s = predict_trajectory(model, ld, cap, T_start, amb, convection=convection,
+                                       window_steps=window_steps)
+    last = _PicardPass(T=np.vstack([pred, pred[-1:]]), solve_s=solve_s)
     last = last.next(model, ld, cap, T_start, amb, method, substeps, None, convection)
-    change = float(np.abs(last.T[:-1] - pred.T_C).max())
+    change = float(np.abs(last.T[:-1] - pred).max())
     return replace(last, history=(), correction_K=change)
 
 

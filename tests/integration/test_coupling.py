@@ -63,7 +63,7 @@ def test_the_correction_improves_on_the_prediction(model):
                    start_temp_C=60.0, ambient_C=24.0)
     ld = load_state(model, load_steps(load, model.gearbox))
     cap = capacities(model, ld.oil.mean_oil_volume_m3)
-    pred = predict_trajectory(model, ld, cap, 60.0, 24.0, window_steps=150).T_C
+    pred, _ = predict_trajectory(model, ld, cap, 60.0, 24.0, window_steps=150)
     dev_pred = np.abs(pred - _temps(ref)[:-1]).max()
     one = simulate(model, load, coupling="step", window_steps=150, start_temp_C=60.0,
                    ambient_C=24.0)
