@@ -39,7 +39,6 @@ import contextlib
 import math
 import multiprocessing
 import os
-import signal
 import threading
 import time
 from collections.abc import Iterator
@@ -104,19 +103,15 @@ def pool_started_early(workers: int | None, engine: str = "process",
     multiprocessing.get_context("forkserver").set_forkserver_preload(list(FORKSERVER_PRELOAD))
     scratch = PoolScratch()  # the server's socket lives in it (removed with it)
     _EARLY = scratch
+    failed = True  # the run stopped with an error before its pool: kill, do not wait
     try:
         forkserver.ensure_running()
         yield
-    except BaseException:
-        if _EARLY is scratch:  # the run stopped before its pool: no wait for the preload
-            pid = getattr(getattr(forkserver, "_forkserver", None), "_forkserver_pid", None)
-            with contextlib.suppress(OSError, TypeError):
-                os.kill(pid, signal.SIGKILL)
-        raise
+        failed = False
     finally:
         if _EARLY is scratch:  # no pool took it
             _EARLY = None
-            scratch.close()
+            scratch.close(kill=failed)
 
 
 def _alive(pid: int) -> bool:

@@ -15,9 +15,11 @@ own ``pymp-*`` there, every worker of such a run died with ``AF_UNIX path too lo
 
 from __future__ import annotations
 
+import contextlib
 import os
 import re
 import shutil
+import signal
 import tempfile
 from multiprocessing import process
 from pathlib import Path
@@ -94,8 +96,11 @@ class PoolScratch:
         self._before = config.get("tempdir")
         config["tempdir"] = self.path
 
-    def close(self) -> None:
-        """Stop the forkserver that listens in it, restore multiprocessing's, remove it."""
+    def close(self, kill: bool = False) -> None:
+        """Stop the forkserver that listens in it, restore multiprocessing's, remove it.
+
+        ``kill``: end the server at once (SIGKILL) instead of waiting for it to notice, which
+        it does only after its preload imports (a run that stops before its pool)."""
         if self.path is None:
             return
         from multiprocessing import forkserver
@@ -103,6 +108,9 @@ class PoolScratch:
         server = getattr(forkserver, "_forkserver", None)
         address = getattr(server, "_forkserver_address", None)
         if isinstance(address, str) and address.startswith(self.path + os.sep):
+            if kill:
+                with contextlib.suppress(OSError, TypeError):
+                    os.kill(server._forkserver_pid, signal.SIGKILL)
             server._stop()
         config = process.current_process()._config
         if config.get("tempdir") == self.path:
