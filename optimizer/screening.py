@@ -105,7 +105,22 @@ def _fill(accepted: list, rejected: list, n: int) -> list:
 
 
 class ScreenedSampling(Sampling):
-    """The first population: the base design, then screened samples of ``inner``."""
+    """The first population: the base design, then screened samples of ``inner``.
+
+    Round by round, ``inner`` draws ``n_samples`` candidates and the screened ones are kept
+    until the population is full or :data:`MAX_ROUNDS` rounds are drawn. With a numpy
+    ``Generator`` as ``random_state`` the rounds are drawn ahead and screened in one batch
+    (:meth:`_rounds_ahead` rounds: one, then as many as the acceptance so far says are
+    needed, at most twice the last batch), so that the workers screen hundreds of
+    candidates at once instead of meeting at every round; the rounds are then taken in
+    order as one by one, and the generator is set back to its state after the last round
+    taken. The population, and every later draw of the generator, are the same as
+    screening round by round (``tests/unit/optimizer/test_screened_sampling.py``); only
+    candidates of rounds drawn ahead and not taken are screened in vain.
+    """
+
+    #: Draw rounds ahead and screen them in batches (False: round by round, the reference).
+    draw_ahead = True
 
     def __init__(self, inner: Sampling, screener: Screener, max_rounds: int = MAX_ROUNDS):
         super().__init__()
@@ -116,20 +131,50 @@ class ScreenedSampling(Sampling):
         accepted, rejected, seen = ([] if base is None else [base]), [], set()
         if base is not None:
             seen.add(self._key(base))
-        for _ in range(self.max_rounds):
-            if len(accepted) >= n_samples:
-                break
-            X = self.inner._do(problem, n_samples, random_state=random_state, **kwargs)
-            rows = list(X)
-            cv = self.screener.violations(np.array(rows) if isinstance(X, np.ndarray) else rows)
-            for x, v in zip(rows, cv, strict=True):
-                key = self._key(x)
-                if key in seen:
-                    continue
-                seen.add(key)
-                (accepted.append(x) if v <= 0 else rejected.append((v, x)))
+        ahead = self.draw_ahead and isinstance(random_state, np.random.Generator)
+        done, batch = 0, 0
+        while done < self.max_rounds and len(accepted) < n_samples:
+            batch = self._rounds_ahead(n_samples - len(accepted),
+                                       len(accepted) - (base is not None), done,
+                                       batch) if ahead else 1
+            rounds, states = [], []
+            for _ in range(batch):
+                X = self.inner._do(problem, n_samples, random_state=random_state, **kwargs)
+                rounds.append(list(X))
+                states.append(random_state.bit_generator.state if ahead else None)
+            if batch > 1:  # screen the batch at once; the rounds below read the cache
+                self.screener.violations(self._stack([x for r in rounds for x in r]))
+            for rows, state in zip(rounds, states, strict=True):
+                cv = self.screener.violations(self._stack(rows))
+                for x, v in zip(rows, cv, strict=True):
+                    key = self._key(x)
+                    if key in seen:
+                        continue
+                    seen.add(key)
+                    (accepted.append(x) if v <= 0 else rejected.append((v, x)))
+                done += 1
+                if len(accepted) >= n_samples or done >= self.max_rounds:
+                    if ahead and state is not states[-1]:  # as if no later round was drawn
+                        random_state.bit_generator.state = state
+                    break
         out = _fill(accepted, rejected, n_samples)
         return np.array(out) if isinstance(out[0], np.ndarray) else out
+
+    def _rounds_ahead(self, need: int, found: int, done: int, last: int) -> int:
+        """Rounds to draw and screen in the next batch: one at first; then the rounds the
+        acceptance so far (``found`` candidates passed in ``done`` rounds) needs for the
+        ``need`` places left, at least one and at most twice the ``last`` batch and the
+        rounds left."""
+        left = self.max_rounds - done
+        if done == 0:
+            return 1
+        per_round = found / done
+        want = math.ceil(need / per_round) if per_round > 0 else left
+        return max(1, min(want, 2 * last, left))
+
+    @staticmethod
+    def _stack(rows):
+        return np.array(rows) if rows and isinstance(rows[0], np.ndarray) else rows
 
     @staticmethod
     def _key(x):
