@@ -1,9 +1,15 @@
 """The ``gearheat`` command line.
 
 Every core subcommand lives in its own module of this package and exposes
-``COMMAND`` (its name), ``HELP`` (one line), ``ORDER`` (position in the help),
-``add_arguments(parser)`` and ``run(args) -> int``. Modules are discovered
-automatically, so adding a subcommand never touches this file.
+``COMMAND`` (its name: the module's name with ``-`` for ``_``), ``HELP`` (one line),
+``ORDER`` (position in the help), ``add_arguments(parser)`` and ``run(args) -> int``.
+Modules are discovered automatically, so adding a subcommand never touches this file.
+
+A command line that names a command loads that command alone (its module, or its entry
+point); the list of all commands (``gearheat --help``, no command, an unknown one) loads
+every one. The core modules import the simulation's libraries (scipy, numba) on import:
+``gearheat optimize`` would spend 1.4 s on them before its first line of work, the time
+in which its worker pool's server starts (:func:`optimizer.backends.pool_started_early`).
 
 Other packages add subcommands through the entry-point group ``gearheat.commands``
 (:data:`ENTRY_POINT_GROUP`): each entry point names a module or an object with the same
@@ -39,7 +45,12 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"gearheat: error: {message}\n")
 
 
-def _command_modules():
+def _command_modules(name: str | None = None):
+    """The command modules (and plug-in objects) in help order; with ``name``, only the
+    command of that name when it is found without loading the others (:func:`_one_command`)."""
+    one = _one_command(name) if name is not None else None
+    if one is not None:
+        return [one]
     mods = []
     for info in pkgutil.iter_modules(__path__):
         if info.name.startswith("_"):
@@ -51,14 +62,37 @@ def _command_modules():
     return sorted(mods, key=lambda m: (getattr(m, "ORDER", 100), m.COMMAND))
 
 
+def _one_command(name: str):
+    """The command ``name`` alone, or None (then every command is loaded): the core module
+    of that name, else the one entry point of that name if it loads and checks out (a
+    broken one is left out with its warning, as among all commands)."""
+    core = {info.name.replace("_", "-"): info.name for info in pkgutil.iter_modules(__path__)
+            if not info.name.startswith("_")}
+    if name in core:
+        mod = importlib.import_module(f"{__name__}.{core[name]}")
+        return mod if getattr(mod, "COMMAND", None) == name else None
+    eps = [ep for ep in entry_points(group=ENTRY_POINT_GROUP) if ep.name == name]
+    if len(eps) != 1:
+        return None
+    found = _plugin_commands(set(core), eps)
+    return found[0] if found and found[0].COMMAND == name else None
+
+
+def _named_command(argv) -> str | None:
+    """The command a command line names (its first word, when it is not an option)."""
+    return argv[0] if argv and not str(argv[0]).startswith("-") else None
+
+
 def _warn(message: str) -> None:
     print(f"gearheat: warning: {message}", file=sys.stderr)
 
 
-def _plugin_commands(taken: set[str]) -> list:
-    """Subcommands of the ``gearheat.commands`` entry points that load and check out."""
+def _plugin_commands(taken: set[str], eps=None) -> list:
+    """Subcommands of the ``gearheat.commands`` entry points (or of ``eps``) that load and
+    check out."""
     found = []
-    for ep in sorted(entry_points(group=ENTRY_POINT_GROUP), key=lambda e: e.name):
+    eps = entry_points(group=ENTRY_POINT_GROUP) if eps is None else eps
+    for ep in sorted(eps, key=lambda e: e.name):
         where = f"command plug-in {ep.name!r} ({ep.value})"
         try:
             cmd = ep.load()
@@ -77,13 +111,15 @@ def _plugin_commands(taken: set[str]) -> list:
     return found
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
+    """The ``gearheat`` parser: every command, or with ``argv`` only the command it names
+    (every command when it names none or an unknown one)."""
     from thermal_core import __version__
 
     parser = _Parser(prog="gearheat", description="Thermal networks of automotive gearboxes.")
     parser.add_argument("--version", action="version", version=f"gearheat {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
-    for mod in _command_modules():
+    for mod in _command_modules(_named_command(argv)):
         p = sub.add_parser(mod.COMMAND, help=mod.HELP, description=mod.HELP)
         mod.add_arguments(p)
         p.set_defaults(_run=mod.run)
@@ -91,7 +127,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    parser = build_parser(argv)
     args = parser.parse_args(argv)
     if not getattr(args, "_run", None):
         parser.print_help()
