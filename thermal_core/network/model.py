@@ -58,12 +58,13 @@ class ThermalNetwork:
                    element="", mass_kg=0.0)
         return pd.concat([self.nodes, pd.DataFrame([amb])], ignore_index=True)
 
-    @property
+    @cached_property
     def names(self) -> tuple[str, ...]:
-        """Node names (ambient excluded)."""
+        """Node names (ambient excluded); read once (the tables are not changed after the
+        build)."""
         return tuple(self.nodes["name"].tolist())
 
-    @property
+    @cached_property
     def n(self) -> int:
         """Number of nodes (ambient excluded)."""
         return len(self.nodes)
