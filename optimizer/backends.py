@@ -46,7 +46,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 
 from optimizer.records import STATUS_FAILED, EvaluationRecord, evaluate_design, format_error
 from optimizer.scratch import PoolScratch, remove_parent_scratch
-from optimizer.screening import screen_violation
+from optimizer.screening import bounded_violation, screen_violation
 from optimizer.spec import ProblemSpec
 from optimizer.worker_env import single_thread_workers
 from thermal_core.errors import ConfigError, InputError
@@ -163,6 +163,12 @@ def _pool_screen(designs: list[dict]) -> list[float]:
     return [screen_violation(screen, d) for d in designs]
 
 
+def _pool_screen_bounded(designs: list[dict]) -> list[tuple[float, bool]]:
+    """:func:`~optimizer.screening.bounded_violation` of a chunk of designs in a pool worker."""
+    screen = _WORKER[3]
+    return [bounded_violation(screen, d) for d in designs]
+
+
 def _chunks(items: list, k: int) -> list[list]:
     """``items`` in ``k`` consecutive chunks of (nearly) equal length (none empty)."""
     k = max(1, min(k, len(items)))
@@ -189,6 +195,10 @@ def _picklable(obj) -> bool:
 
 def _screen_here(spec: ProblemSpec, designs: list[dict]) -> list[float]:
     return [screen_violation(spec.screen, d) for d in designs]
+
+
+def _screen_bounded_here(spec: ProblemSpec, designs: list[dict]) -> list[tuple[float, bool]]:
+    return [bounded_violation(spec.screen, d) for d in designs]
 
 
 def _crash_record(
@@ -221,6 +231,10 @@ class _InProcess:
     def screen(self, designs: list[dict]) -> list[float]:
         """Screen violations of ``designs``, in their order (here, one after the other)."""
         return _screen_here(self.spec, designs)
+
+    def screen_bounded(self, designs: list[dict]) -> list[tuple[float, bool]]:
+        """:func:`~optimizer.screening.bounded_violation` of ``designs``, in their order."""
+        return _screen_bounded_here(self.spec, designs)
 
     def close(self) -> None:
         pass
@@ -312,6 +326,18 @@ class _Pool:
         except Exception:  # BrokenProcessPool: the screens are pure, do them here
             self._restart()
             return _screen_here(self.spec, designs)
+        return [v for part in parts for v in part]
+
+    def screen_bounded(self, designs: list[dict]) -> list[tuple[float, bool]]:
+        """:func:`~optimizer.screening.bounded_violation` of ``designs`` in their order, one
+        chunk per worker (as :meth:`screen`)."""
+        if not self.screen_sendable:
+            return _screen_bounded_here(self.spec, designs)
+        try:
+            parts = list(self.pool.map(_pool_screen_bounded, _chunks(designs, self.workers)))
+        except Exception:  # BrokenProcessPool: the screens are pure, do them here
+            self._restart()
+            return _screen_bounded_here(self.spec, designs)
         return [v for part in parts for v in part]
 
     def _restart(self) -> None:
@@ -443,6 +469,10 @@ class _Dask:
         """Screen violations of ``designs`` in their order, in this process: a screen takes
         milliseconds, less than a round trip to a scheduler's workers."""
         return _screen_here(self.spec, designs)
+
+    def screen_bounded(self, designs: list[dict]) -> list[tuple[float, bool]]:
+        """:func:`~optimizer.screening.bounded_violation` of ``designs``, in this process."""
+        return _screen_bounded_here(self.spec, designs)
 
     def close(self) -> None:
         self.client.close()

@@ -392,7 +392,7 @@ def _backend(spec: ProblemSpec, s: _Settings, algorithm):
     """The run's backend; the algorithm's screener (if any) screens on its workers."""
     backend, screener = s.backend(spec), getattr(algorithm, "screener", None)
     if screener is not None and spec.screen is not None:
-        screener.mapper = backend.screen
+        screener.mapper, screener.bounded_mapper = backend.screen, backend.screen_bounded
     return backend
 
 

@@ -17,6 +17,14 @@ process on the algorithm's own random generator, so the candidates do not depend
 number of workers, and a resumed run asks for the same candidates again (screens are cheap
 and not archived; the evaluations are).
 
+A :class:`StagedScreen` has a cheap ``first`` stage that gives some of the screen's
+values (the same numbers): a candidate that violates one of them is rejected without the
+rest, its violation known as a lower bound (the sum of the positive first-stage values);
+the whole screen runs only where a shortfall is filled and the candidate is among those
+taken by its bound (:func:`_fill`). Accepted and rejected candidates,
+and the filled ones and their order, are those of the whole screen everywhere
+(``tests/unit/optimizer/test_staged_screen.py``).
+
 The screen function itself is not pickled with the algorithm state: :class:`Screener`
 drops it, and the runner attaches it again after a resume (:func:`attach`).
 """
@@ -24,6 +32,8 @@ drops it, and the runner attaches it again after a resume (:func:`attach`).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 from pymoo.core.infill import InfillCriterion
@@ -32,12 +42,29 @@ from pymoo.core.sampling import Sampling
 
 from optimizer.records import design_hash
 
-__all__ = ["Screener", "ScreenedSampling", "ScreenedMating", "screen_violation", "attach",
-           "install"]
+__all__ = ["Screener", "ScreenedSampling", "ScreenedMating", "StagedScreen", "screen_violation",
+           "bounded_violation", "attach", "install"]
 
 #: Rounds of the sampling / infill loop before a shortfall is filled with the least
 #: violating candidates (a bound on the time spent screening per generation).
 MAX_ROUNDS = 40
+
+
+@dataclass(frozen=True)
+class StagedScreen:
+    """A screen with a cheap first stage: ``full(design)`` gives every screen value,
+    ``first(design)`` some of them, the same numbers, at a fraction of the cost. Called, it
+    is the whole screen. Picklable when both functions are."""
+
+    full: Callable[[dict], dict]
+    first: Callable[[dict], dict]
+
+    def __call__(self, design: dict) -> dict:
+        return self.full(design)
+
+
+def _positive_sum(g: dict) -> float:
+    return float(sum(max(float(v), 0.0) for v in g.values()))
 
 
 def screen_violation(screen, design: dict) -> float:
@@ -46,24 +73,45 @@ def screen_violation(screen, design: dict) -> float:
         g = screen(dict(design))
     except Exception:  # a design the screen cannot build is as bad as it gets
         return math.inf
-    return float(sum(max(float(v), 0.0) for v in g.values()))
+    return _positive_sum(g)
+
+
+def bounded_violation(screen, design: dict) -> tuple[float, bool]:
+    """``(violation, exact)`` of ``design``: the first stage's violation (a lower bound of the
+    whole screen's, > 0) and False when the first stage of a :class:`StagedScreen` already
+    rejects it, else :func:`screen_violation` and True (also when the first stage raises:
+    the whole screen decides)."""
+    first = getattr(screen, "first", None)
+    if first is not None:
+        try:
+            v = _positive_sum(first(dict(design)))
+        except Exception:  # noqa: BLE001 - left to the whole screen
+            v = 0.0
+        if v > 0:
+            return v, False
+    return screen_violation(screen, design), True
 
 
 class Screener:
     """The spec whose ``screen`` the operators call; a cache of violations by design hash.
 
-    ``mapper`` (set by the runner to its backend's ``screen``, not pickled) screens a list
-    of designs at once, on the backend's workers; without one the designs are screened here,
-    one after the other. Either way the violations come back in the order of the designs,
-    so the candidates do not depend on where they were screened.
+    ``mapper`` and ``bounded_mapper`` (set by the runner to its backend's ``screen`` and
+    ``screen_bounded``, not pickled) screen a list of designs at once, on the backend's
+    workers: the whole screen (violations), or :func:`bounded_violation` (pairs); without
+    them the designs are screened here, one after the other. Either way the violations come
+    back in the order of the designs, so the candidates do not depend on where they were
+    screened. :meth:`violations` may give a first stage's lower bound (> 0) of a rejected
+    design; :meth:`exact` the whole screen's violation.
     """
 
     def __init__(self, decode=None, encode=None):
         self.spec = None
         self.decode, self.encode = decode, encode  # X rows -> designs, design -> X row
         self._cache: dict[str, float] = {}
+        self._bound: dict[str, float] = {}  # first-stage lower bounds (> 0), not yet exact
         self.n_screened = 0
         self.mapper = None
+        self.bounded_mapper = None
 
     def __getstate__(self):
         return {"decode": self.decode, "encode": self.encode}
@@ -74,20 +122,53 @@ class Screener:
     def attach(self, spec) -> None:
         self.spec = spec
 
-    def violations(self, X) -> np.ndarray:
-        """Screen violation of every row of X (a population's X)."""
+    def _designs(self, X):
         if self.spec is None:
             raise RuntimeError("no problem attached to the screener (optimizer.screening.attach)")
         designs = self.decode(self.spec, X)
-        hashes = [design_hash(d) for d in designs]
+        return designs, [design_hash(d) for d in designs]
+
+    def violations(self, X) -> np.ndarray:
+        """Screen violation of every row of X (a population's X), or a lower bound (> 0)
+        where a first stage rejects the row (:meth:`is_exact` tells which)."""
+        designs, hashes = self._designs(X)
+        todo = {h: d for h, d in zip(hashes, designs, strict=True)
+                if h not in self._cache and h not in self._bound}
+        if todo:
+            screen = self.spec.screen
+            staged = getattr(screen, "first", None) is not None
+            if staged and self.bounded_mapper is not None and len(todo) > 1:
+                pairs = self.bounded_mapper(list(todo.values()))
+            elif staged:
+                pairs = [bounded_violation(screen, d) for d in todo.values()]
+            elif self.mapper is not None and len(todo) > 1:
+                pairs = [(v, True) for v in self.mapper(list(todo.values()))]
+            else:
+                pairs = [(screen_violation(screen, d), True) for d in todo.values()]
+            for h, (v, exact) in zip(todo, pairs, strict=True):
+                (self._cache if exact else self._bound)[h] = float(v)
+            self.n_screened += len(todo)
+        return np.array([self._cache[h] if h in self._cache else self._bound[h]
+                         for h in hashes], dtype=float)
+
+    def is_exact(self, X) -> np.ndarray:
+        """Whether the violation of every (screened) row of X is the whole screen's."""
+        _, hashes = self._designs(X)
+        return np.array([h in self._cache for h in hashes], dtype=bool)
+
+    def exact(self, X) -> np.ndarray:
+        """The whole screen's violation of every row of X (screening it where only a first
+        stage's bound is known)."""
+        designs, hashes = self._designs(X)
         todo = {h: d for h, d in zip(hashes, designs, strict=True) if h not in self._cache}
         if todo:
             if self.mapper is not None and len(todo) > 1:
                 values = self.mapper(list(todo.values()))
             else:
                 values = [screen_violation(self.spec.screen, d) for d in todo.values()]
-            self._cache.update(zip(todo, (float(v) for v in values), strict=True))
-            self.n_screened += len(todo)
+            for h, v in zip(todo, values, strict=True):
+                self._cache[h] = float(v)
+                self._bound.pop(h, None)
         return np.array([self._cache[h] for h in hashes], dtype=float)
 
     def base_X(self):
@@ -96,12 +177,42 @@ class Screener:
         return None if spec.base_design is None else self.encode(spec, spec.base_design)
 
 
-def _fill(accepted: list, rejected: list, n: int) -> list:
-    """``accepted`` topped up with the least violating rejected candidates (stable order)."""
+def _fill(accepted: list, rejected: list, n: int, exact=None) -> list:
+    """``accepted`` topped up with the least violating rejected candidates (stable order).
+
+    ``rejected`` holds ``(violation, candidate)``. With ``exact`` some violations may be
+    first-stage lower bounds: ``exact(ks, flags_only=True)`` tells which of the entries
+    ``ks`` are whole-screen values, ``exact(ks)`` gives those values. The entries taken are
+    made exact until all are; an entry left with a bound sorts after every entry taken
+    (a stable sort), and so does its whole value, which is at least the bound. So the
+    candidates and their order are those of the whole screen everywhere.
+    """
     if len(accepted) >= n:
         return accepted[:n]
-    order = sorted(range(len(rejected)), key=lambda k: rejected[k][0])
-    return accepted + [rejected[k][1] for k in order[: n - len(accepted)]]
+    need = n - len(accepted)
+    vals = [v for v, _ in rejected]
+    if exact is not None and rejected:
+        known = list(exact(range(len(rejected)), flags_only=True))
+        while True:
+            taken = sorted(range(len(vals)), key=vals.__getitem__)[:need]
+            todo = [k for k in taken if not known[k]]
+            if not todo:
+                break
+            for k, v in zip(todo, exact(todo), strict=True):
+                vals[k], known[k] = float(v), True
+    order = sorted(range(len(rejected)), key=vals.__getitem__)
+    return accepted + [rejected[k][1] for k in order[:need]]
+
+
+def _resolver(screener: Screener, rows: list):
+    """The ``exact`` of :func:`_fill` for rejected candidates ``rows`` (X rows)."""
+    def exact(ks, flags_only: bool = False):
+        sel = [rows[k] for k in ks]
+        if not sel:
+            return []
+        X = ScreenedSampling._stack(sel)
+        return list(screener.is_exact(X) if flags_only else screener.exact(X))
+    return exact
 
 
 class ScreenedSampling(Sampling):
@@ -157,7 +268,8 @@ class ScreenedSampling(Sampling):
                     if ahead and state is not states[-1]:  # as if no later round was drawn
                         random_state.bit_generator.state = state
                     break
-        out = _fill(accepted, rejected, n_samples)
+        out = _fill(accepted, rejected, n_samples,
+                    _resolver(self.screener, [x for _, x in rejected]))
         return np.array(out) if isinstance(out[0], np.ndarray) else out
 
     def _rounds_ahead(self, need: int, found: int, done: int, last: int) -> int:
@@ -205,7 +317,8 @@ class ScreenedMating(InfillCriterion):
             rejected.extend((v, ind) for v, ind in zip(cv, cand, strict=True) if v > 0)
             off = Population.merge(off, ok[: n_offsprings - len(off)])
         if len(off) < n_offsprings:
-            fill = _fill([], rejected, n_offsprings - len(off))
+            fill = _fill([], rejected, n_offsprings - len(off),
+                         _resolver(self.screener, [ind.X for _, ind in rejected]))
             if fill:
                 off = Population.merge(off, Population.create(*fill))
         return off

@@ -54,7 +54,9 @@ from optimizer.gearbox.screen import (
     checked_design,
     envelope_extents,
     screen_gearbox_design,
+    screen_gearbox_first,
 )
+from optimizer.screening import StagedScreen
 from optimizer.spec import ProblemSpec
 from thermal_core.errors import ConfigError
 
@@ -314,6 +316,7 @@ def gearbox_problem(options: GearboxProblemOptions | None = None) -> ProblemSpec
         evaluate=partial(evaluate_gearbox_design, ctx=ctx),
         base_design=space.base_design(),
         metadata=_metadata(options, space, ctx),
-        screen=partial(screen_gearbox_design, ctx=ctx.screen) if screened else None,
+        screen=StagedScreen(partial(screen_gearbox_design, ctx=ctx.screen),
+                            partial(screen_gearbox_first, ctx=ctx.screen)) if screened else None,
         tournament=screened,
     )

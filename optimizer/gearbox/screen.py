@@ -13,6 +13,10 @@ thermal network, the normalised constraints (feasible when ``g <= 0``):
 * ``envelope``: ``max over x, y, z of extent / allowed extent - 1``: the housing's
   bounding box inside the installation envelope.
 
+:func:`first_checks` are the ``ratio`` and the two safeties alone (the configuration and the
+gear pairs, about a quarter of the screen's time: no element shapes, no collision search),
+the first stage of the problem's :class:`~optimizer.screening.StagedScreen`.
+
 and the extras the optional objectives use (mass of the internals, package volume,
 minimum strength margin). :func:`screen_gearbox_design` is the ``screen`` of the
 gearbox :class:`~optimizer.spec.ProblemSpec`. :func:`checked_design` also returns the
@@ -30,7 +34,7 @@ from optimizer.gearbox.design_space import DesignSpace, design_to_config
 
 __all__ = ["CHEAP_CONSTRAINTS", "OVERLAP_SCALE_M", "PEAK_Z_NT", "PEAK_Y_NT", "S_MIN_ROOT",
            "S_MIN_FLANK", "ScreenContext", "envelope_extents", "safeties", "cheap_checks",
-           "checked_design", "screen_gearbox_design"]
+           "checked_design", "first_checks", "screen_gearbox_design", "screen_gearbox_first"]
 
 #: Constraints known before the simulation.
 CHEAP_CONSTRAINTS = ("geometry", "ratio", "root_safety", "flank_safety", "envelope")
@@ -122,8 +126,7 @@ def checked_design(ctx: ScreenContext, design: dict):
 
     space = ctx.space
     gb = design_to_config(space, design)
-    ratio_err = abs(gb.total_ratio / space.target_ratio - 1.0)
-    s_root, s_flank = safeties(gb)
+    first, s_root, s_flank = _first(space, gb)
     shapes = _shapes(gb)
     _, elements, profiles = shapes
     found = find_collisions(gb, elements, profiles)
@@ -131,9 +134,7 @@ def checked_design(ctx: ScreenContext, design: dict):
     margin = min(s_root / S_MIN_ROOT, s_flank / S_MIN_FLANK) - 1.0
     g = {
         "geometry": max((f.depth for f in found), default=0.0) / OVERLAP_SCALE_M,
-        "ratio": ratio_err / space.ratio_tolerance - 1.0,
-        "root_safety": 1.0 - s_root / S_MIN_ROOT,
-        "flank_safety": 1.0 - s_flank / S_MIN_FLANK,
+        **first,
         "envelope": float(np.max(ext / np.asarray(ctx.allowed_extents_m))) - 1.0,
     }
     extra = {
@@ -145,6 +146,26 @@ def checked_design(ctx: ScreenContext, design: dict):
         "strength_margin": float(margin),
     }
     return gb, g, extra, (found[0].message if found else ""), shapes
+
+
+def _first(space: DesignSpace, gb) -> tuple[dict, float, float]:
+    """``ratio``, ``root_safety`` and ``flank_safety`` of a gearbox, and its two safeties."""
+    ratio_err = abs(gb.total_ratio / space.target_ratio - 1.0)
+    s_root, s_flank = safeties(gb)
+    return {"ratio": ratio_err / space.ratio_tolerance - 1.0,
+            "root_safety": 1.0 - s_root / S_MIN_ROOT,
+            "flank_safety": 1.0 - s_flank / S_MIN_FLANK}, s_root, s_flank
+
+
+def first_checks(ctx: ScreenContext, design: dict) -> dict:
+    """``ratio``, ``root_safety`` and ``flank_safety`` of one design: the same numbers as
+    :func:`checked_design` gives, from the configuration and the gear pairs alone."""
+    return _first(ctx.space, design_to_config(ctx.space, design))[0]
+
+
+def screen_gearbox_first(design: dict, *, ctx: ScreenContext) -> dict:
+    """The first stage of the gearbox problem's screen: :func:`first_checks`."""
+    return first_checks(ctx, design)
 
 
 def screen_gearbox_design(design: dict, *, ctx: ScreenContext) -> dict:
