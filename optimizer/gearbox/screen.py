@@ -15,7 +15,9 @@ thermal network, the normalised constraints (feasible when ``g <= 0``):
 
 :func:`first_checks` are the ``ratio`` and the two safeties alone (the configuration and the
 gear pairs, about a quarter of the screen's time: no element shapes, no collision search),
-the first stage of the problem's :class:`~optimizer.screening.StagedScreen`.
+the first stage of the problem's :class:`~optimizer.screening.StagedScreen`. The gearbox
+of the last design a process built is kept (:func:`_gearbox`), so that the whole screen
+after a passed first stage does not build it again.
 
 and the extras the optional objectives use (mass of the internals, package volume,
 minimum strength margin). :func:`screen_gearbox_design` is the ``screen`` of the
@@ -125,7 +127,7 @@ def checked_design(ctx: ScreenContext, design: dict):
     from thermal_core.geometry.collision import find_collisions
 
     space = ctx.space
-    gb = design_to_config(space, design)
+    gb = _gearbox(space, design)
     first, s_root, s_flank = _first(space, gb)
     shapes = _shapes(gb)
     _, elements, profiles = shapes
@@ -160,7 +162,24 @@ def _first(space: DesignSpace, gb) -> tuple[dict, float, float]:
 def first_checks(ctx: ScreenContext, design: dict) -> dict:
     """``ratio``, ``root_safety`` and ``flank_safety`` of one design: the same numbers as
     :func:`checked_design` gives, from the configuration and the gear pairs alone."""
-    return _first(ctx.space, design_to_config(ctx.space, design))[0]
+    return _first(ctx.space, _gearbox(ctx.space, design))[0]
+
+
+#: (space, design key, gearbox) of the last design built in this process.
+_LAST_GEARBOX: list = [None, None, None]
+
+
+def _gearbox(space: DesignSpace, design: dict):
+    """:func:`~optimizer.gearbox.design_space.design_to_config` of ``design``, the last one
+    built (of the same space and design values) again instead of building it twice (a
+    gearbox is not changed after its build; a design that raises is not kept)."""
+    key = tuple(sorted(design.items()))
+    last_space, last_key, gb = _LAST_GEARBOX
+    if last_space is space and last_key == key:
+        return gb
+    gb = design_to_config(space, design)
+    _LAST_GEARBOX[:] = [space, key, gb]
+    return gb
 
 
 def screen_gearbox_first(design: dict, *, ctx: ScreenContext) -> dict:
