@@ -319,25 +319,23 @@ class _Pool:
         workers idle while the run screens. A pool that breaks while screening is made anew
         and the designs are screened in this process.
         """
-        if not self.screen_sendable:  # a screen the workers cannot receive
-            return _screen_here(self.spec, designs)
-        try:
-            parts = list(self.pool.map(_pool_screen, _chunks(designs, self.workers)))
-        except Exception:  # BrokenProcessPool: the screens are pure, do them here
-            self._restart()
-            return _screen_here(self.spec, designs)
-        return [v for part in parts for v in part]
+        return self._screens(_pool_screen, _screen_here, designs)
 
     def screen_bounded(self, designs: list[dict]) -> list[tuple[float, bool]]:
         """:func:`~optimizer.screening.bounded_violation` of ``designs`` in their order, one
         chunk per worker (as :meth:`screen`)."""
-        if not self.screen_sendable:
-            return _screen_bounded_here(self.spec, designs)
+        return self._screens(_pool_screen_bounded, _screen_bounded_here, designs)
+
+    def _screens(self, task, here, designs: list[dict]) -> list:
+        """``task`` over the chunks of ``designs`` on the workers, or ``here`` in this
+        process when the screen cannot be sent or the pool breaks."""
+        if not self.screen_sendable:  # a screen the workers cannot receive
+            return here(self.spec, designs)
         try:
-            parts = list(self.pool.map(_pool_screen_bounded, _chunks(designs, self.workers)))
+            parts = list(self.pool.map(task, _chunks(designs, self.workers)))
         except Exception:  # BrokenProcessPool: the screens are pure, do them here
             self._restart()
-            return _screen_bounded_here(self.spec, designs)
+            return here(self.spec, designs)
         return [v for part in parts for v in part]
 
     def _restart(self) -> None:

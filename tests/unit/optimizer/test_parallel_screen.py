@@ -90,3 +90,32 @@ def test_a_screen_the_workers_cannot_receive_runs_in_the_run_process():
     designs = [dict(spec.base_design, width_mm=w) for w in (10.0, 30.0, 39.0)]
     got = _pool_screen(spec, designs)
     assert got == [screen_violation(screened_toy_screen, d) for d in designs]
+
+
+def window_screen(design: dict) -> dict:
+    """A toy screen of two constraints (for a staged screen on the pool's workers)."""
+    return {"size_limit": 1.0 - float(design["width_mm"]) * int(design["teeth"]) / 300.0,
+            "phase_window": abs(float(design["phase_deg"]) - 180.0) / 120.0 - 1.0}
+
+
+def window_first(design: dict) -> dict:
+    return {"phase_window": window_screen(design)["phase_window"]}
+
+
+def test_pool_screens_a_staged_screen_as_this_process_does():
+    from optimizer.screening import StagedScreen, bounded_violation
+
+    spec = dataclasses.replace(screened_toy_spec(),
+                               screen=StagedScreen(window_screen, window_first))
+    rng = np.random.default_rng(8)
+    designs = [dict(spec.base_design, width_mm=float(w), phase_deg=float(p))
+               for w, p in zip(rng.uniform(5, 40, 12), rng.uniform(0, 360, 12), strict=True)]
+    pool = make_backend(spec, 2, None, "process", None)
+    try:
+        got = pool.screen_bounded(designs)
+        whole = pool.screen(designs)
+    finally:
+        pool.close()
+    assert got == [bounded_violation(spec.screen, d) for d in designs]
+    assert whole == [screen_violation(spec.screen, d) for d in designs]
+    assert {exact for _, exact in got} == {True, False}      # both stages at work
