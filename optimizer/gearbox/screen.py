@@ -13,17 +13,17 @@ thermal network, the normalised constraints (feasible when ``g <= 0``):
 * ``envelope``: ``max over x, y, z of extent / allowed extent - 1``: the housing's
   bounding box inside the installation envelope.
 
-:func:`first_checks` are the ``ratio`` and the two safeties alone (the configuration and the
-gear pairs, about a quarter of the screen's time: no element shapes, no collision search),
-the first stage of the problem's :class:`~optimizer.screening.StagedScreen`. The gearbox
-of the last design a process built is kept (:func:`_gearbox`), so that the whole screen
-after a passed first stage does not build it again.
-
 and the extras the optional objectives use (mass of the internals, package volume,
 minimum strength margin). :func:`screen_gearbox_design` is the ``screen`` of the
 gearbox :class:`~optimizer.spec.ProblemSpec`. :func:`checked_design` also returns the
 element shapes and group outlines it built, which the design's
 :class:`~thermal_core.model.GearboxModel` takes instead of building them again.
+
+:func:`first_checks` are the ``ratio`` and the two safeties alone (the configuration and the
+gear pairs, about a quarter of the screen's time: no element shapes, no collision search),
+the first stage of the problem's :class:`~optimizer.screening.StagedScreen`. The gearbox
+of the last design a process built is kept (:func:`_gearbox`), so that the whole screen
+after a passed first stage does not build it again.
 """
 
 from __future__ import annotations
