@@ -173,7 +173,9 @@ class ProblemSpec:
         simulation), feasible when every ``g <= 0``. With a screen, sampling and mating
         breed only screened candidates (:mod:`optimizer.screening`) and the base design
         is part of the first population. ``evaluate`` must still apply the same checks
-        (a design given from outside is not screened). Picklable like ``evaluate``.
+        (a design given from outside is not screened). Picklable like ``evaluate``. A
+        :class:`~optimizer.screening.StagedScreen` adds a cheap first stage that rejects
+        most candidates before the rest of the screen runs (the same candidates).
     tournament : bool
         Constraint-dominance binary tournament (feasibility, violation, rank, crowding)
         selects the parents of mixed-variable problems; False: random parents.
