@@ -33,7 +33,7 @@ import math
 import numpy as np
 from numba import njit
 
-from thermal_core.compiled_math import npmax
+from thermal_core.compiled_math import cache_counts, npmax
 
 __all__ = ["PAIRWISE_BLOCK", "classify_kernel", "free_width_kernel", "pairwise_sum",
            "warm_geometry_kernels"]
@@ -233,8 +233,4 @@ def warm_geometry_kernels() -> dict:
                     np.full(2, -1, dtype=np.int64), box)
     free_width_kernel(f1, np.array([0, 1], dtype=np.int64), np.ones((1, 3)),
                       np.array([0, 1], dtype=np.int64), np.ones((1, 5)), box[:1])
-    hits = misses = 0
-    for kernel in (classify_kernel, free_width_kernel):
-        hits += int(sum(kernel.stats.cache_hits.values()))
-        misses += int(sum(kernel.stats.cache_misses.values()))
-    return {"cache_hits": hits, "cache_misses": misses}
+    return cache_counts((classify_kernel, free_width_kernel))

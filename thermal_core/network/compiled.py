@@ -45,6 +45,7 @@ import math
 import numpy as np
 from numba import njit
 
+from thermal_core.compiled_math import cache_counts
 from thermal_core.compiled_math import npmax as _npmax
 from thermal_core.correlations.forced_convection import RE_TRANSITION_FLAT_PLATE
 from thermal_core.correlations.free_convection import STANDARD_GRAVITY
@@ -403,9 +404,5 @@ def warm_conductance_kernels() -> dict:
     mist_fields(f2 * 0.5, f2 * 300.0, f2, f2, f2, f2)
     capacity_flow_rates(G, i1, np.ones(1, dtype=np.bool_), i1, f1, f1, f1, i1, i1, 0.01, f2,
                         f2, f2)
-    hits = misses = 0
-    for kernel in (oil_side_conductances, air_face_conductances, rotating_cylinder_air_h,
-                   ring_conductances, mist_fields, capacity_flow_rates):
-        hits += int(sum(kernel.stats.cache_hits.values()))
-        misses += int(sum(kernel.stats.cache_misses.values()))
-    return {"cache_hits": hits, "cache_misses": misses}
+    return cache_counts((oil_side_conductances, air_face_conductances, rotating_cylinder_air_h,
+                         ring_conductances, mist_fields, capacity_flow_rates))

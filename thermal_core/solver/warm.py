@@ -36,6 +36,7 @@ def warm_kernels() -> dict:
     ``cache_misses`` > 0 means the machine code was compiled (and written to the cache)
     in this call; 0 with ``cache_hits`` > 0 means it was loaded from the cache.
     """
+    from thermal_core.compiled_math import cache_counts
     from thermal_core.geometry.compiled import warm_geometry_kernels
     from thermal_core.losses.kernels import warm_loss_kernels
     from thermal_core.network.compiled import warm_conductance_kernels
@@ -55,12 +56,9 @@ def warm_kernels() -> dict:
     loss_kernels = warm_loss_kernels()  # the loss model's load passes
     network = warm_conductance_kernels()  # conductances, mist and capacity flows
     geometry = warm_geometry_kernels()  # classification and free widths of a model build
-    stats = [k.stats for k in (_transient_kernel, *loss_kernels)]
+    counts = [cache_counts((_transient_kernel, *loss_kernels)), network, geometry]
     return {"seconds": time.perf_counter() - t0,
-            "cache_hits": int(sum(sum(s.cache_hits.values()) for s in stats))
-            + network["cache_hits"] + geometry["cache_hits"],
-            "cache_misses": int(sum(sum(s.cache_misses.values()) for s in stats))
-            + network["cache_misses"] + geometry["cache_misses"]}
+            **{k: sum(c[k] for c in counts) for k in ("cache_hits", "cache_misses")}}
 
 
 if __name__ == "__main__":
