@@ -137,14 +137,12 @@ class Screener:
         if todo:
             screen = self.spec.screen
             staged = getattr(screen, "first", None) is not None
-            if staged and self.bounded_mapper is not None and len(todo) > 1:
+            if len(todo) > 1 and self.bounded_mapper is not None:
                 pairs = self.bounded_mapper(list(todo.values()))
-            elif staged:
-                pairs = [bounded_violation(screen, d) for d in todo.values()]
-            elif self.mapper is not None and len(todo) > 1:
+            elif len(todo) > 1 and self.mapper is not None and not staged:
                 pairs = [(v, True) for v in self.mapper(list(todo.values()))]
-            else:
-                pairs = [(screen_violation(screen, d), True) for d in todo.values()]
+            else:  # here (a whole screen gives its exact violation)
+                pairs = [bounded_violation(screen, d) for d in todo.values()]
             for h, (v, exact) in zip(todo, pairs, strict=True):
                 (self._cache if exact else self._bound)[h] = float(v)
             self.n_screened += len(todo)
@@ -204,13 +202,19 @@ def _fill(accepted: list, rejected: list, n: int, exact=None) -> list:
     return accepted + [rejected[k][1] for k in order[:need]]
 
 
+def _stack(rows: list):
+    """Candidate rows as the screener takes them: a 2-D array of array rows (real-valued
+    problems), the list of design dicts otherwise."""
+    return np.array(rows) if rows and isinstance(rows[0], np.ndarray) else rows
+
+
 def _resolver(screener: Screener, rows: list):
     """The ``exact`` of :func:`_fill` for rejected candidates ``rows`` (X rows)."""
     def exact(ks, flags_only: bool = False):
         sel = [rows[k] for k in ks]
         if not sel:
             return []
-        X = ScreenedSampling._stack(sel)
+        X = _stack(sel)
         return list(screener.is_exact(X) if flags_only else screener.exact(X))
     return exact
 
@@ -254,9 +258,9 @@ class ScreenedSampling(Sampling):
                 rounds.append(list(X))
                 states.append(random_state.bit_generator.state if ahead else None)
             if batch > 1:  # screen the batch at once; the rounds below read the cache
-                self.screener.violations(self._stack([x for r in rounds for x in r]))
+                self.screener.violations(_stack([x for r in rounds for x in r]))
             for rows, state in zip(rounds, states, strict=True):
-                cv = self.screener.violations(self._stack(rows))
+                cv = self.screener.violations(_stack(rows))
                 for x, v in zip(rows, cv, strict=True):
                     key = self._key(x)
                     if key in seen:
@@ -283,10 +287,6 @@ class ScreenedSampling(Sampling):
         per_round = found / done
         want = math.ceil(need / per_round) if per_round > 0 else left
         return max(1, min(want, 2 * last, left))
-
-    @staticmethod
-    def _stack(rows):
-        return np.array(rows) if rows and isinstance(rows[0], np.ndarray) else rows
 
     @staticmethod
     def _key(x):
