@@ -51,25 +51,30 @@ def _command_modules(name: str | None = None):
     one = _one_command(name) if name is not None else None
     if one is not None:
         return [one]
-    mods = []
-    for info in pkgutil.iter_modules(__path__):
-        if info.name.startswith("_"):
-            continue
-        mod = importlib.import_module(f"{__name__}.{info.name}")
-        if hasattr(mod, "COMMAND"):
-            mods.append(mod)
+    mods = [mod for mod in map(_core_module, _core_modules().values())
+            if hasattr(mod, "COMMAND")]
     mods += _plugin_commands({m.COMMAND for m in mods})
     return sorted(mods, key=lambda m: (getattr(m, "ORDER", 100), m.COMMAND))
+
+
+def _core_modules() -> dict[str, str]:
+    """The modules of this package that may hold a command, by the command name they would
+    hold (the module name with ``-`` for ``_``), in discovery order; not imported."""
+    return {info.name.replace("_", "-"): info.name for info in pkgutil.iter_modules(__path__)
+            if not info.name.startswith("_")}
+
+
+def _core_module(module: str):
+    return importlib.import_module(f"{__name__}.{module}")
 
 
 def _one_command(name: str):
     """The command ``name`` alone, or None (then every command is loaded): the core module
     of that name, else the one entry point of that name if it loads and checks out (a
     broken one is left out with its warning, as among all commands)."""
-    core = {info.name.replace("_", "-"): info.name for info in pkgutil.iter_modules(__path__)
-            if not info.name.startswith("_")}
+    core = _core_modules()
     if name in core:
-        mod = importlib.import_module(f"{__name__}.{core[name]}")
+        mod = _core_module(core[name])
         return mod if getattr(mod, "COMMAND", None) == name else None
     eps = [ep for ep in entry_points(group=ENTRY_POINT_GROUP) if ep.name == name]
     if len(eps) != 1:
